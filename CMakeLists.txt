@@ -1,0 +1,74 @@
+cmake_minimum_required(VERSION 3.18)
+project(pmvs VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(PMVS_NATIVE "Compile for this CPU (-march=native): the moment kernels use AVX2/FMA" ON)
+option(PMVS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PMVS_BUILD_TESTS "Build the tests" ON)
+option(PMVS_BUILD_BENCH "Build the benchmarks" ON)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(PMVS_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native PMVS_HAS_MARCH_NATIVE)
+  if(PMVS_HAS_MARCH_NATIVE)
+    add_compile_options(-march=native)
+  endif()
+endif()
+if(PMVS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(mujoco REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+
+# Every .cc under a pipeline folder is part of that layer: adding a feature or a servo law
+# is one new file (plus one registry line), never an edit here.
+macro(pmvs_sources out)
+  set(${out})
+  foreach(dir ${ARGN})
+    file(GLOB _s CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${dir}/*.cc)
+    list(APPEND ${out} ${_s})
+  endforeach()
+endmacro()
+
+# Math core: images, moments, features, interaction matrices. No MuJoCo, no GL.
+pmvs_sources(PMVS_MATH_SRC core moments features)
+add_library(pmvs_math STATIC ${PMVS_MATH_SRC})
+target_include_directories(pmvs_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(pmvs_math PUBLIC Eigen3::Eigen)
+
+# Testbed and loop: rendering, robot, control laws, scenarios, io.
+pmvs_sources(PMVS_SIM_SRC render robot control scenario io loop)
+add_library(pmvs_sim STATIC ${PMVS_SIM_SRC})
+target_link_libraries(pmvs_sim PUBLIC pmvs_math mujoco::mujoco PkgConfig::OSMESA PkgConfig::EGL
+  ${OpenCV_LIBS} yaml-cpp nlohmann_json::nlohmann_json spdlog::spdlog Threads::Threads)
+target_compile_definitions(pmvs_sim PUBLIC PMVS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+pmvs_sources(PMVS_APP_SRC app)
+add_executable(pmvs ${PMVS_APP_SRC})
+target_link_libraries(pmvs PRIVATE pmvs_sim CLI11::CLI11)
+
+if(PMVS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PMVS_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,2 @@
+// The pmvs subcommands: one line each, PMVS_COMMAND(factory), defined in the named file.
+PMVS_COMMAND(AddMomentsCommand)  // cmd_moments.cc

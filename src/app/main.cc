@@ -1,0 +1,58 @@
+#include <cstdio>
+#include <exception>
+#include <vector>
+
+#include "app/command.h"
+#include "core/error.h"
+
+namespace pmvs::app {
+#define PMVS_COMMAND(factory) CommandAction factory(CLI::App& app);
+#include "app/command_list.inc"
+#undef PMVS_COMMAND
+}  // namespace pmvs::app
+
+int main(int argc, char** argv) {
+  using namespace pmvs::app;
+  CLI::App app{"pmvs: photometric-moment visual servoing testbed"};
+  app.require_subcommand(0, 1);
+  std::vector<std::pair<CLI::App*, CommandAction>> commands;
+  const std::vector<CommandFactory> factories = {
+#define PMVS_COMMAND(factory) &factory,
+#include "app/command_list.inc"
+#undef PMVS_COMMAND
+  };
+  for (CommandFactory f : factories) {
+    const size_t before = app.get_subcommands({}).size();
+    CommandAction action = f(app);
+    commands.emplace_back(app.get_subcommands({}).at(before), std::move(action));
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? kExitOk : kExitUsage;
+  }
+  try {
+    for (auto& [sub, action] : commands) {
+      if (sub->parsed()) return action();
+    }
+    // No subcommand: the default job, the paper's 6-DOF simulation, once `run` exists.
+    for (auto& [sub, action] : commands) {
+      if (sub->get_name() == "run") return action();
+    }
+    std::fputs(app.help().c_str(), stdout);
+    return kExitUsage;
+  } catch (const pmvs::InputError& e) {
+    std::fprintf(stderr, "pmvs: error: %s\n", e.what());
+    return kExitUsage;
+  } catch (const pmvs::SetupError& e) {
+    std::fprintf(stderr, "pmvs: setup error: %s\n", e.what());
+    return kExitSetup;
+  } catch (const pmvs::MathError& e) {
+    std::fprintf(stderr, "pmvs: error: %s\n", e.what());
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pmvs: internal error: %s\n", e.what());
+    return kExitRunFailed;
+  }
+}
