@@ -1,0 +1,89 @@
+// Strict, typed reading of a YAML tree for the scenario parser. Every error is an InputError of
+// one line, "<source>: <key.path>: <what was expected>, got <what was there> (line N)", where the
+// source is the scenario file, or the --set argument that put the value there.
+#pragma once
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <yaml-cpp/yaml.h>
+
+namespace pmvs::scenario_yaml {
+
+struct Context {
+  std::string source;
+  std::map<std::string, std::string> set_origin;  // key path -> the --set argument that set it
+};
+
+// Accepted values of a number: [lo, hi], with either end open; `words` says it for humans.
+struct Range {
+  double lo;
+  double hi;
+  bool lo_open;
+  bool hi_open;
+  const char* words;
+};
+Range AnyFinite();
+Range Positive();
+Range NonNegative();
+Range Fraction();  // [0, 1]
+
+[[noreturn]] void Fail(const Context& ctx, const std::string& path, const YAML::Node& node,
+                       const std::string& message);
+// How a node reads in an error message: its scalar text, "a sequence", "a map" or "nothing".
+std::string Describe(const YAML::Node& node);
+
+double ReadDouble(const Context& ctx, const YAML::Node& node, const std::string& path,
+                  const Range& range);
+int ReadInt(const Context& ctx, const YAML::Node& node, const std::string& path, long long lo,
+            long long hi);
+bool ReadBool(const Context& ctx, const YAML::Node& node, const std::string& path);
+std::string ReadString(const Context& ctx, const YAML::Node& node, const std::string& path);
+// A sequence of exactly n numbers, or (when scalar_ok) one number repeated n times.
+Eigen::VectorXd ReadVector(const Context& ctx, const YAML::Node& node, const std::string& path,
+                           int n, const Range& range, bool scalar_ok = false);
+
+// Reads one YAML map: each accessor marks its key as known, and Finish() rejects the rest. A
+// missing key leaves the output at its default; a null map reads as an empty one.
+class MapReader {
+ public:
+  MapReader(const Context& ctx, const YAML::Node& node, std::string path);
+
+  bool Has(const std::string& key) const;
+  // The child node (marked known); undefined when absent.
+  YAML::Node Get(const std::string& key);
+  std::string PathOf(const std::string& key) const;
+  const Context& ctx() const { return ctx_; }
+
+  void Double(const std::string& key, double* out, const Range& range);
+  void Double(const std::string& key, std::optional<double>* out, const Range& range);
+  void Int(const std::string& key, int* out, long long lo, long long hi);
+  void Bool(const std::string& key, bool* out);
+  void String(const std::string& key, std::string* out);
+  void OneOf(const std::string& key, std::string* out, const std::vector<std::string>& allowed);
+  void Vec3(const std::string& key, Eigen::Vector3d* out, const Range& range,
+            bool scalar_ok = false);
+  void Vec3(const std::string& key, std::optional<Eigen::Vector3d>* out, const Range& range,
+            bool scalar_ok = false);
+  // A list of names, each from `allowed`, non-empty and without repeats.
+  void NameList(const std::string& key, std::vector<std::string>* out,
+                const std::vector<std::string>& allowed);
+
+  // Throws on the first key no accessor asked for.
+  void Finish() const;
+
+ private:
+  const Context& ctx_;
+  YAML::Node node_;
+  std::string path_;
+  std::set<std::string> known_;
+};
+
+// The elements of a sequence (a null node reads as empty); anything else is an error.
+std::vector<YAML::Node> ReadSequence(const Context& ctx, const YAML::Node& node,
+                                     const std::string& path);
+
+}  // namespace pmvs::scenario_yaml
