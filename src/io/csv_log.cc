@@ -1,0 +1,122 @@
+#include "io/csv_log.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <charconv>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include "core/error.h"
+
+namespace pmvs {
+namespace {
+
+std::string FormatDouble(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[32];
+  auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+bool NeedsQuotes(const std::string& s) { return s.find_first_of(",\"\n\r") != std::string::npos; }
+
+}  // namespace
+
+CsvLog::CsvLog(const std::string& path, const std::vector<Column>& columns) : path_(path) {
+  for (const Column& c : columns) {
+    if (c.name.empty() || NeedsQuotes(c.name) || c.size < 1) {
+      throw std::logic_error("CsvLog: bad column \"" + c.name + "\"");
+    }
+    if (c.size == 1) {
+      header_.push_back(c.name);
+    } else {
+      for (int i = 0; i < c.size; ++i) header_.push_back(c.name + "_" + std::to_string(i));
+    }
+  }
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw InputError(path + ": cannot create log: " + std::strerror(errno));
+  std::string line;
+  for (std::size_t i = 0; i < header_.size(); ++i) line += (i ? "," : "") + header_[i];
+  Write(line + "\n");
+}
+
+CsvLog::~CsvLog() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void CsvLog::Cell(const std::string& text) {
+  if (cells_ > 0) row_ += ',';
+  row_ += text;
+  ++cells_;
+}
+
+CsvLog& CsvLog::Add(double value) {
+  Cell(FormatDouble(value));
+  return *this;
+}
+
+CsvLog& CsvLog::Add(std::int64_t value) {
+  Cell(std::to_string(value));
+  return *this;
+}
+
+CsvLog& CsvLog::Add(const Eigen::VectorXd& values) {
+  for (int i = 0; i < values.size(); ++i) Cell(FormatDouble(values[i]));
+  return *this;
+}
+
+CsvLog& CsvLog::Add(const std::string& text) {
+  if (!NeedsQuotes(text)) {
+    Cell(text);
+    return *this;
+  }
+  std::string quoted = "\"";
+  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  Cell(quoted + "\"");
+  return *this;
+}
+
+void CsvLog::EndRow() {
+  if (cells_ != static_cast<int>(header_.size())) {
+    std::string msg = path_ + ": row has " + std::to_string(cells_) + " cells, the header " +
+                      std::to_string(header_.size());
+    row_.clear();
+    cells_ = 0;
+    throw std::logic_error(msg);
+  }
+  row_ += '\n';
+  Write(row_);
+  row_.clear();
+  cells_ = 0;
+  ++rows_;
+}
+
+void CsvLog::Write(const std::string& line) {
+  if (fd_ < 0) throw std::logic_error(path_ + ": log is closed");
+  // One write() of the whole line: with O_APPEND a regular file gets all of it or, on a
+  // failure such as a full disk, an error we report.
+  std::size_t done = 0;
+  while (done < line.size()) {
+    ssize_t n = ::write(fd_, line.data() + done, line.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw InputError(path_ + ": cannot write log: " + std::strerror(errno));
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+void CsvLog::Flush() {
+  if (fd_ >= 0) ::fsync(fd_);
+}
+
+void CsvLog::Close() {
+  if (fd_ < 0) return;
+  ::fsync(fd_);
+  ::close(fd_);
+  fd_ = -1;
+}
+
+}  // namespace pmvs

@@ -1,0 +1,58 @@
+// A CSV log with named columns, written one whole row per write() call, so that a run killed at
+// any moment leaves a valid file whose last line is a complete row.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace pmvs {
+
+class CsvLog {
+ public:
+  // A column group: size 1 is one column "name"; size k > 1 expands to name_0 .. name_{k-1}.
+  struct Column {
+    std::string name;
+    int size = 1;
+  };
+
+  // Creates (truncates) the file and writes the header. Throws InputError naming the file.
+  CsvLog(const std::string& path, const std::vector<Column>& columns);
+  ~CsvLog();
+  CsvLog(const CsvLog&) = delete;
+  CsvLog& operator=(const CsvLog&) = delete;
+
+  // Cells of the current row, in column order. Numbers use the shortest text that reads back
+  // to the same double (std::to_chars), so logs are byte-identical across runs; NaN is "nan".
+  CsvLog& Add(double value);
+  CsvLog& Add(std::int64_t value);
+  CsvLog& Add(int value) { return Add(static_cast<std::int64_t>(value)); }
+  CsvLog& Add(const Eigen::VectorXd& values);
+  CsvLog& Add(const std::string& text);  // quoted when it holds a comma, quote or newline
+  CsvLog& Add(const char* text) { return Add(std::string(text)); }
+  // Writes the row. Throws std::logic_error if the cell count differs from the header's, and
+  // InputError naming the file if the write fails.
+  void EndRow();
+
+  // fsync: the rows so far survive a crash of the machine, not only of the process.
+  void Flush();
+  void Close();
+
+  const std::vector<std::string>& header() const { return header_; }
+  const std::string& path() const { return path_; }
+  std::int64_t rows() const { return rows_; }
+
+ private:
+  void Cell(const std::string& text);
+  void Write(const std::string& line);
+
+  std::string path_;
+  int fd_ = -1;
+  std::vector<std::string> header_;
+  std::string row_;
+  int cells_ = 0;
+  std::int64_t rows_ = 0;
+};
+
+}  // namespace pmvs

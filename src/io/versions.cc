@@ -1,0 +1,61 @@
+#include "io/versions.h"
+
+#include <string>
+
+#include <Eigen/Core>
+#include <mujoco/mujoco.h>
+#include <opencv2/core/version.hpp>
+#include <spdlog/version.h>
+
+namespace pmvs {
+namespace {
+
+// The project's version comes from CMake's project(VERSION) when the build passes it on.
+#ifdef PMVS_VERSION
+constexpr const char* kPmvsVersion = PMVS_VERSION;
+#else
+constexpr const char* kPmvsVersion = "0.1.0";
+#endif
+
+std::string Compiler() {
+#if defined(__clang__)
+  return std::string("clang ") + __clang_version__;
+#elif defined(__GNUC__)
+  return std::string("gcc ") + __VERSION__;
+#else
+  return "unknown";
+#endif
+}
+
+std::string Dotted(int a, int b, int c) {
+  return std::to_string(a) + "." + std::to_string(b) + "." + std::to_string(c);
+}
+
+}  // namespace
+
+nlohmann::json SoftwareVersions() {
+  nlohmann::json j;
+  j["pmvs"] = kPmvsVersion;
+  j["mujoco"] = mj_versionString();
+  j["mujoco_header"] = mjVERSION_HEADER;
+  j["eigen"] = Dotted(EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION);
+  j["opencv"] = CV_VERSION;
+  // yaml-cpp 0.7's headers carry no version macro; a build may pass one in.
+#ifdef PMVS_YAML_CPP_VERSION
+  j["yaml_cpp"] = PMVS_YAML_CPP_VERSION;
+#else
+  j["yaml_cpp"] = "unknown (no version macro in its headers)";
+#endif
+  j["nlohmann_json"] = Dotted(NLOHMANN_JSON_VERSION_MAJOR, NLOHMANN_JSON_VERSION_MINOR,
+                              NLOHMANN_JSON_VERSION_PATCH);
+  j["spdlog"] = Dotted(SPDLOG_VER_MAJOR, SPDLOG_VER_MINOR, SPDLOG_VER_PATCH);
+  j["compiler"] = Compiler();
+#ifdef NDEBUG
+  j["build_type"] = "release (NDEBUG)";
+#else
+  j["build_type"] = "debug (assertions on)";
+#endif
+  return j;
+}
+
+}  // namespace pmvs
