@@ -14,6 +14,8 @@ option(PMVS_BUILD_TESTS "Build the tests" ON)
 option(PMVS_BUILD_BENCH "Build the benchmarks" ON)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# GCC 12 reports false positives inside its own AVX-512 headers when Eigen is vectorised.
+add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 if(PMVS_NATIVE)
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag(-march=native PMVS_HAS_MARCH_NATIVE)

@@ -2,10 +2,11 @@ find_package(GTest REQUIRED)
 find_package(VISP QUIET)
 include(GoogleTest)
 
-# tests/unit/*_test.cc: pure math, no GL, label "unit".
+# tests/math/*_test.cc: the math core alone (pmvs_math: no MuJoCo, no GL), labels "unit;math".
+# tests/unit/*_test.cc: simulator, scenarios, io, CLI without rendering, label "unit".
 # tests/gl/*_test.cc: need an off-screen GL context (MuJoCo rendering), label "gl".
 # tests/viSP/*_test.cc: compare against ViSP 3.5, label "unit;visp".
-function(pmvs_add_tests dir labels libs)
+function(pmvs_add_tests dir labels libs needs_cli)
   file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cc)
   foreach(src ${_tests})
     get_filename_component(name ${src} NAME_WE)
@@ -14,16 +15,19 @@ function(pmvs_add_tests dir labels libs)
     target_link_libraries(${name} PRIVATE ${libs} GTest::gtest GTest::gtest_main)
     target_compile_definitions(${name} PRIVATE PMVS_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       PMVS_BINARY="$<TARGET_FILE:pmvs>")
-    add_dependencies(${name} pmvs)
+    if(needs_cli)
+      add_dependencies(${name} pmvs)
+    endif()
     gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
   endforeach()
 endfunction()
 
-pmvs_add_tests(unit "unit" "pmvs_math;pmvs_sim")
-pmvs_add_tests(gl "gl" "pmvs_sim")
+pmvs_add_tests(math "unit;math" "pmvs_math" OFF)
+pmvs_add_tests(unit "unit" "pmvs_sim" ON)
+pmvs_add_tests(gl "gl" "pmvs_sim" ON)
 if(VISP_FOUND)
   file(GLOB _visp_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/visp/*_test.cc)
-  pmvs_add_tests(visp "unit;visp" "pmvs_math;pmvs_sim;${VISP_LIBRARIES}")
+  pmvs_add_tests(visp "unit;visp" "pmvs_math;${VISP_LIBRARIES}" OFF)
   foreach(src ${_visp_tests})
     get_filename_component(name ${src} NAME_WE)
     target_include_directories(${name} PRIVATE ${VISP_INCLUDE_DIRS})

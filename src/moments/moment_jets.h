@@ -10,6 +10,8 @@
 // -p m_{p-1,q} - (p+q+3) m_{p+1,q}.
 #pragma once
 #include <array>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "core/intrinsics.h"
@@ -46,10 +48,17 @@ class MomentJets {
  public:
   MomentJets(int order) : order_(order), jets_((order + 1) * (order + 1)) {}
   int order() const { return order_; }
-  const Jet& operator()(int p, int q) const { return jets_[p * (order_ + 1) + q]; }
-  Jet& operator()(int p, int q) { return jets_[p * (order_ + 1) + q]; }
+  const Jet& operator()(int p, int q) const { return jets_[Index(p, q)]; }
+  Jet& operator()(int p, int q) { return jets_[Index(p, q)]; }
 
  private:
+  int Index(int p, int q) const {
+    if (p < 0 || q < 0 || p + q > order_) {
+      throw std::out_of_range("moment jet " + std::to_string(p) + std::to_string(q) +
+                              " beyond order " + std::to_string(order_));
+    }
+    return p * (order_ + 1) + q;
+  }
   int order_;
   std::vector<Jet> jets_;
 };

@@ -12,3 +12,15 @@ std::string ScratchDir(const std::string& tag);
 std::string PmvsBinary();
 
 }  // namespace pmvs::test
+
+#include "core/image.h"
+
+namespace pmvs::test {
+
+// A smooth, asymmetric synthetic texture (values 0..255): a few anisotropic Gaussian blobs of
+// different brightness, fading to black well inside the border (the constant-border assumption).
+// Smooth enough that warped images have no aliasing, asymmetric enough that alpha, sx and sy are
+// well defined.
+GrayImage SmoothTexture(int size = 256);
+
+}  // namespace pmvs::test

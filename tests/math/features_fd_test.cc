@@ -1,0 +1,85 @@
+// Every feature's interaction row against finite differences of rendered images: the textured
+// plane is warped (core/plane_warp.h, supersampled, no MuJoCo) at pose P and at P moved by a small
+// camera twist +-v dt, and (s(P+) - s(P-)) / (2 dt) must match L_s(P) v within 1 % of the
+// column's norm, for each of the 6 DOF, at a parallel and two tilted poses.
+#include <cstdio>
+#include <map>
+
+#include <gtest/gtest.h>
+
+#include "core/plane_warp.h"
+#include "core/pose.h"
+#include "features/feature.h"
+#include "test_support.h"
+
+namespace pmvs {
+namespace {
+
+const Intrinsics kK{400, 400, 159.5, 119.5};
+const double kTextureWidth = 0.3, kZstar = 0.8;
+
+FeatureVector Features(const GrayImage& tex, const Eigen::Isometry3d& c_T_o,
+                       const std::vector<std::string>& names, bool with_plane) {
+  PlaneWarpOptions opt;
+  opt.supersample = 3;
+  const GrayImage img = WarpPlane(tex, kTextureWidth, c_T_o, kK, opt);
+  MomentOptions mo;
+  mo.order = kFeatureMomentOrder;
+  const Moments m = ComputeMoments(img, kK, mo);
+  const Plane plane = with_plane ? PlaneFromPose(c_T_o) : Plane{};
+  return StackFeatures(names, MakeFeatureInput(m, plane, kZstar, 0.02));
+}
+
+Eigen::Isometry3d Pose(double rx, double ry, double rz, Eigen::Vector3d t) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = RotationXYZ(rx, ry, rz);
+  T.translation() = t;
+  return T;
+}
+
+struct PoseCase {
+  const char* name;
+  Eigen::Isometry3d c_T_o;
+};
+
+class FeaturesFdTest : public ::testing::TestWithParam<int> {};
+
+TEST_P(FeaturesFdTest, InteractionMatchesFiniteDifferences) {
+  static const GrayImage tex = test::SmoothTexture(256);
+  const PoseCase cases[] = {
+      {"parallel", Pose(0, 0, 0.3, {0.02, -0.015, kZstar})},
+      {"tilted_1", Pose(0.25, -0.18, 0.1, {-0.03, 0.02, 0.75})},
+      {"tilted_2", Pose(-0.3, 0.35, -0.6, {0.01, 0.03, 0.9})},
+  };
+  const PoseCase& c = cases[GetParam()];
+  const std::vector<std::string> names = {"xn", "yn", "an", "sx", "sy", "alpha",
+                                          "xg", "yg", "a",  "px", "py"};
+  const FeatureVector f = Features(tex, c.c_T_o, names, true);
+  const double dt = 1e-3;
+  std::map<std::string, double> worst;
+  for (int k = 0; k < 6; ++k) {
+    Vector6d v = Vector6d::Zero();
+    v(k) = 1;
+    const FeatureVector fp = Features(tex, MoveCamera(c.c_T_o, v, dt), names, true);
+    const FeatureVector fm = Features(tex, MoveCamera(c.c_T_o, v, -dt), names, true);
+    const Eigen::VectorXd fd = FeatureError(fp, fm) / (2 * dt);
+    const Eigen::VectorXd an = f.L.col(k);
+    // The column's norm over the paper's six features (eq. 30), and over the extra ones.
+    const double norm6 = an.head(6).norm(), norm_extra = an.tail(5).norm();
+    for (size_t i = 0; i < names.size(); ++i) {
+      const double ref = i < 6 ? norm6 : std::max(norm_extra, std::abs(an(i)));
+      const double err = std::abs(fd(i) - an(i)) / ref;
+      worst[names[i]] = std::max(worst[names[i]], err);
+      EXPECT_LT(err, 0.01) << c.name << " feature " << names[i] << " column " << k
+                           << ": fd " << fd(i) << " vs L " << an(i);
+    }
+  }
+  for (const auto& [name, err] : worst) {
+    std::printf("[fd] %s %-5s worst |fd - L| / |column| = %.2e\n", c.name, name.c_str(), err);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Poses, FeaturesFdTest, ::testing::Values(0, 1, 2));
+
+}  // namespace
+}  // namespace pmvs
