@@ -1,0 +1,103 @@
+#include "render/renderer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace pmvs {
+
+Intrinsics CameraIntrinsics(const mjModel* m, int cam, int width, int height) {
+  Intrinsics k;
+  k.fy = 0.5 * height / std::tan(0.5 * m->cam_fovy[cam] * M_PI / 180.0);
+  k.fx = k.fy;
+  k.cx = 0.5 * (width - 1);
+  k.cy = 0.5 * (height - 1);
+  return k;
+}
+
+Renderer::Renderer(mjModel* m, const RenderOptions& options) : model_(m), options_(options) {
+  if (options.width <= 0 || options.height <= 0) throw InputError("render size must be positive");
+  gl_ = CreateGlContext(options.backend);
+  m->vis.global.offwidth = std::max(m->vis.global.offwidth, options.width);
+  m->vis.global.offheight = std::max(m->vis.global.offheight, options.height);
+  m->vis.quality.offsamples = options.msaa;
+  mjv_defaultScene(&scn_);
+  mjv_defaultCamera(&cam_);
+  mjv_defaultOption(&opt_);
+  mjr_defaultContext(&con_);
+  mjv_makeScene(m, &scn_, 2000);
+  mjr_makeContext(m, &con_, mjFONTSCALE_100);
+  if (con_.offFBO == 0) {
+    throw SetupError(std::string("MuJoCo could not create its offscreen buffer on ") +
+                     GlBackendName(options.backend) + "; use --gl " +
+                     (options.backend == GlBackend::kEgl ? "osmesa" : "egl"));
+  }
+  mjr_setBuffer(mjFB_OFFSCREEN, &con_);
+  cam_.type = mjCAMERA_FIXED;
+  rgb_.resize(3 * static_cast<size_t>(options.width) * options.height);
+  depth_.resize(static_cast<size_t>(options.width) * options.height);
+}
+
+Renderer::~Renderer() {
+  gl_->MakeCurrent();
+  mjr_freeContext(&con_);
+  mjv_freeScene(&scn_);
+}
+
+void Renderer::RenderRaw(const mjData* d, int camera_id, unsigned char* rgb, float* depth) {
+  gl_->MakeCurrent();
+  cam_.fixedcamid = camera_id;
+  const mjrRect viewport = {0, 0, options_.width, options_.height};
+  // mjv_updateScene only reads mjData; the C API is not const-correct.
+  mjv_updateScene(model_, const_cast<mjData*>(d), &opt_, nullptr, &cam_, mjCAT_ALL, &scn_);
+  mjr_render(viewport, &scn_, &con_);
+  mjr_readPixels(rgb, depth, viewport, &con_);
+}
+
+RgbImage Renderer::RenderRgb(const mjData* d, int camera_id) {
+  RenderRaw(d, camera_id, rgb_.data(), nullptr);
+  const int w = options_.width, h = options_.height;
+  RgbImage out;
+  out.width = w;
+  out.height = h;
+  out.data.resize(3 * w * h);
+  for (int v = 0; v < h; ++v) {
+    std::copy_n(rgb_.data() + 3 * static_cast<size_t>(h - 1 - v) * w, 3 * w, out.pixel(0, v));
+  }
+  return out;
+}
+
+GrayImage Renderer::RenderGray(const mjData* d, int camera_id) {
+  GrayImage gray;
+  RenderGrayDepth(d, camera_id, &gray, nullptr);
+  return gray;
+}
+
+void Renderer::RenderGrayDepth(const mjData* d, int camera_id, GrayImage* gray, DepthImage* depth) {
+  RenderRaw(d, camera_id, rgb_.data(), depth ? depth_.data() : nullptr);
+  const int w = options_.width, h = options_.height;
+  gray->resize(h, w);
+  for (int v = 0; v < h; ++v) {
+    const unsigned char* src = rgb_.data() + 3 * static_cast<size_t>(h - 1 - v) * w;
+    float* dst = gray->data() + static_cast<size_t>(v) * w;
+    for (int u = 0; u < w; ++u) {
+      dst[u] = 0.299f * src[3 * u] + 0.587f * src[3 * u + 1] + 0.114f * src[3 * u + 2];
+    }
+  }
+  if (depth == nullptr) return;
+  // OpenGL depth buffer d in [0,1] -> eye depth: z = 2 n f / (f + n - (2 d - 1)(f - n)).
+  const double n = model_->vis.map.znear * model_->stat.extent;
+  const double f = model_->vis.map.zfar * model_->stat.extent;
+  depth->resize(h, w);
+  for (int v = 0; v < h; ++v) {
+    const float* src = depth_.data() + static_cast<size_t>(h - 1 - v) * w;
+    float* dst = depth->data() + static_cast<size_t>(v) * w;
+    for (int u = 0; u < w; ++u) {
+      const double ndc = 2.0 * src[u] - 1.0;
+      dst[u] = static_cast<float>(2.0 * n * f / (f + n - ndc * (f - n)));
+    }
+  }
+}
+
+}  // namespace pmvs

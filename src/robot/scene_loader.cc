@@ -1,0 +1,167 @@
+#include "robot/scene_loader.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace pmvs {
+namespace fs = std::filesystem;
+namespace {
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("cannot read scene file " + path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Sets attribute `attr` of the element <tag name="name" ...> in the XML text (adds it if absent).
+// A plain text edit keeps comments and formatting; our models never put '>' inside attributes.
+void SetAttribute(std::string* xml, const std::string& tag, const std::string& name,
+                  const std::string& attr, const std::string& value, const std::string& file) {
+  const std::string key = "name=\"" + name + "\"";
+  size_t pos = 0;
+  while ((pos = xml->find("<" + tag, pos)) != std::string::npos) {
+    const size_t end = xml->find('>', pos);
+    if (end == std::string::npos) break;
+    const std::string element = xml->substr(pos, end - pos);
+    if (element.find(key) == std::string::npos) {
+      pos = end;
+      continue;
+    }
+    const std::string needle = " " + attr + "=\"";
+    size_t a = element.find(needle);
+    if (a == std::string::npos) {
+      // Insert before the closing "/>" or ">".
+      size_t insert_at = (end > 0 && (*xml)[end - 1] == '/') ? end - 1 : end;
+      xml->insert(insert_at, " " + attr + "=\"" + value + "\"");
+    } else {
+      a += pos + needle.size();
+      const size_t b = xml->find('"', a);
+      xml->replace(a, b - a, value);
+    }
+    return;
+  }
+  throw InputError(file + ": no <" + tag + " name=\"" + name + "\"> to set " + attr + " on");
+}
+
+std::string Numbers(std::initializer_list<double> v) {
+  std::ostringstream out;
+  out.precision(17);
+  for (double x : v) out << x << ' ';
+  std::string s = out.str();
+  s.pop_back();
+  return s;
+}
+
+// The target slab's vertices: top face at z = 0, same order as in scene_plane.xml.
+std::string TargetVertices(double w, double h) {
+  const double x = w / 2, y = h / 2, z = -0.002;
+  return Numbers({-x, -y, 0, x, -y, 0, x, y, 0, -x, y, 0, -x, -y, z, x, -y, z, x, y, z, -x, y, z});
+}
+
+ModelPtr Compile(const std::string& path, const std::string& shown_name) {
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
+  if (m == nullptr) {
+    std::string msg = error;
+    for (char& c : msg) if (c == '\n') c = ' ';
+    throw InputError(shown_name + ": MJCF compile failed: " + msg);
+  }
+  return ModelPtr(m);
+}
+
+}  // namespace
+
+void PngSize(const std::string& path, int* width, int* height) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("cannot read texture " + path);
+  unsigned char h[24] = {};
+  in.read(reinterpret_cast<char*>(h), sizeof(h));
+  static const unsigned char kSig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (in.gcount() != 24 || !std::equal(kSig, kSig + 8, h)) {
+    throw InputError("texture " + path + " is not a PNG");
+  }
+  auto be32 = [&](int o) { return (h[o] << 24) | (h[o + 1] << 16) | (h[o + 2] << 8) | h[o + 3]; };
+  *width = be32(16);
+  *height = be32(20);
+}
+
+ModelPtr LoadModel(const std::string& path) {
+  if (!fs::exists(path)) throw InputError("scene file " + path + " does not exist");
+  return Compile(path, path);
+}
+
+Scene LoadScene(const SceneOptions& options) {
+  const std::string& path = options.scene_path;
+  if (!fs::exists(path)) throw InputError("scene file " + path + " does not exist");
+  std::string xml = ReadText(path);
+  if (!(options.target_width > 0)) throw InputError("target width must be positive");
+  Scene scene;
+  scene.target_width = scene.target_height = options.target_width;  // the shipped PNGs are square
+  if (!options.texture_path.empty()) {
+    int tw = 0, th = 0;
+    PngSize(options.texture_path, &tw, &th);
+    SetAttribute(&xml, "texture", "target_tex", "file",
+                 fs::absolute(options.texture_path).string(), path);
+    scene.target_height = options.target_width * th / tw;
+  }
+  SetAttribute(&xml, "mesh", "target_mesh", "vertex",
+               TargetVertices(scene.target_width, scene.target_height), path);
+  if (options.target_pose) {
+    const Eigen::Vector3d p = options.target_pose->translation();
+    const Eigen::Quaterniond q(options.target_pose->rotation());
+    SetAttribute(&xml, "body", "target_body", "pos", Numbers({p.x(), p.y(), p.z()}), path);
+    SetAttribute(&xml, "body", "target_body", "quat", Numbers({q.w(), q.x(), q.y(), q.z()}), path);
+  }
+  // Beside the original so that <include> and relative asset paths resolve as they would there.
+  static std::atomic<int> counter{0};
+  const fs::path tmp = fs::path(path).parent_path() /
+                       (".pmvs_" + std::to_string(getpid()) + "_" + std::to_string(counter++) + "_" +
+                        fs::path(path).filename().string());
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw InputError("cannot write the rewritten scene beside " + path);
+    out << xml;
+  }
+  try {
+    scene.model = Compile(tmp.string(), path);
+  } catch (...) {
+    fs::remove(tmp);
+    throw;
+  }
+  fs::remove(tmp);
+
+  mjModel* m = scene.model.get();
+  scene.camera_id = mj_name2id(m, mjOBJ_CAMERA, "camera");
+  scene.site_id = mj_name2id(m, mjOBJ_SITE, "optical_center");
+  if (scene.camera_id < 0) throw InputError(path + ": no camera named 'camera'");
+  if (scene.site_id < 0) throw InputError(path + ": no site named 'optical_center'");
+  m->vis.quality.offsamples = options.msaa;
+  m->vis.global.offwidth = options.offwidth;
+  m->vis.global.offheight = options.offheight;
+  scene.data = DataPtr(mj_makeData(m));
+  mj_forward(m, scene.data.get());
+  return scene;
+}
+
+void CheckNoWarnings(const mjModel* m, const mjData* d) {
+  std::string list;
+  for (int i = 0; i < mjNWARNING; ++i) {
+    if (d->warning[i].number != 0) {
+      list += " warning " + std::to_string(i) + " x" + std::to_string(d->warning[i].number) +
+              " (info " + std::to_string(d->warning[i].lastinfo) + ")";
+    }
+  }
+  if (!list.empty()) throw SetupError("MuJoCo raised warnings:" + list);
+}
+
+}  // namespace pmvs
