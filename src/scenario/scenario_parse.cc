@@ -157,7 +157,7 @@ void ParseOutput(MapReader r, OutputConfig* o) {
 Scenario ParseTree(YAML::Node root, const std::string& source, const fs::path& scenario_dir,
                    const std::vector<std::string>& sets) {
   Context ctx{source, {}};
-  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (root.IsNull()) root.reset(YAML::Node(YAML::NodeType::Map));
   if (!root.IsMap()) Fail(ctx, "", root, "a scenario must be a YAML map, got " + scenario_yaml::Describe(root));
   scenario_internal::ApplyOverrides(root, sets, &ctx);
 

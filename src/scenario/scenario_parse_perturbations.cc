@@ -166,7 +166,7 @@ Perturbations ParsePerturbations(const Context& ctx, const YAML::Node& node,
     // One rectangle as a map, or several as a list of maps.
     const std::string key = r.PathOf("static_occlusion");
     YAML::Node n = r.Get("static_occlusion");
-    if (n.IsMap()) {
+    if (n.IsDefined() && n.IsMap()) {
       p.static_occlusion.push_back(ParseStaticOcclusion(ctx, n, key));
     } else {
       auto items = scenario_yaml::ReadSequence(ctx, n, key);

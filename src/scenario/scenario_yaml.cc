@@ -167,11 +167,11 @@ std::vector<YAML::Node> ReadSequence(const Context& ctx, const YAML::Node& node,
 }
 
 MapReader::MapReader(const Context& ctx, const YAML::Node& node, std::string path)
-    : ctx_(ctx), node_(node), path_(std::move(path)) {
-  if (!node_.IsDefined() || node_.IsNull()) {
-    node_ = YAML::Node(YAML::NodeType::Map);
-    return;
-  }
+    : ctx_(ctx),
+      // A missing key comes as an invalid node, which yaml-cpp lets us neither query nor
+      // assign to: stand in an empty map for it (and for an explicit null).
+      node_(node.IsDefined() && !node.IsNull() ? node : YAML::Node(YAML::NodeType::Map)),
+      path_(std::move(path)) {
   if (!node_.IsMap()) Fail(ctx_, path_, node_, "must be a map, got " + Describe(node_));
   // yaml-cpp keeps repeated keys and reads the first: say so rather than drop one silently.
   std::set<std::string> seen;
