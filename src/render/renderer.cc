@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
+#include <optional>
 
 #include "core/error.h"
 
@@ -16,9 +18,30 @@ Intrinsics CameraIntrinsics(const mjModel* m, int cam, int width, int height) {
   return k;
 }
 
+namespace {
+
+// MuJoCo 2.2 resolves its GL entry points once per process (a static in mjGladLoadGL), through
+// whichever loader it finds first. Entry points from one backend do not drive the other's
+// contexts, so a process renders with one backend only.
+void BindBackendOnce(GlBackend backend) {
+  static std::mutex mutex;
+  static std::optional<GlBackend> bound;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (!bound) {
+    bound = backend;
+  } else if (*bound != backend) {
+    throw SetupError(std::string("this process already renders with ") + GlBackendName(*bound) +
+                     " and MuJoCo binds its GL functions once per process; cannot also use " +
+                     GlBackendName(backend));
+  }
+}
+
+}  // namespace
+
 Renderer::Renderer(mjModel* m, const RenderOptions& options) : model_(m), options_(options) {
   if (options.width <= 0 || options.height <= 0) throw InputError("render size must be positive");
   gl_ = CreateGlContext(options.backend);
+  BindBackendOnce(options.backend);
   m->vis.global.offwidth = std::max(m->vis.global.offwidth, options.width);
   m->vis.global.offheight = std::max(m->vis.global.offheight, options.height);
   m->vis.quality.offsamples = options.msaa;

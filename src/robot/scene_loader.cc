@@ -68,7 +68,7 @@ std::string TargetVertices(double w, double h) {
   return Numbers({-x, -y, 0, x, -y, 0, x, y, 0, -x, y, 0, -x, -y, z, x, -y, z, x, y, z, -x, y, z});
 }
 
-ModelPtr Compile(const std::string& path, const std::string& shown_name) {
+ModelPtr Compile(const std::string& path, const std::string& shown_name, std::string* warning) {
   char error[1000] = "";
   mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
   if (m == nullptr) {
@@ -76,6 +76,7 @@ ModelPtr Compile(const std::string& path, const std::string& shown_name) {
     for (char& c : msg) if (c == '\n') c = ' ';
     throw InputError(shown_name + ": MJCF compile failed: " + msg);
   }
+  if (warning != nullptr) *warning = error;  // a successful compile leaves its warnings here
   return ModelPtr(m);
 }
 
@@ -95,9 +96,9 @@ void PngSize(const std::string& path, int* width, int* height) {
   *height = be32(20);
 }
 
-ModelPtr LoadModel(const std::string& path) {
+ModelPtr LoadModel(const std::string& path, std::string* compile_warning) {
   if (!fs::exists(path)) throw InputError("scene file " + path + " does not exist");
-  return Compile(path, path);
+  return Compile(path, path, compile_warning);
 }
 
 Scene LoadScene(const SceneOptions& options) {
@@ -133,7 +134,7 @@ Scene LoadScene(const SceneOptions& options) {
     out << xml;
   }
   try {
-    scene.model = Compile(tmp.string(), path);
+    scene.model = Compile(tmp.string(), path, &scene.compile_warning);
   } catch (...) {
     fs::remove(tmp);
     throw;

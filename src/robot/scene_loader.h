@@ -37,6 +37,7 @@ struct Scene {
   int camera_id = -1;  // the camera named "camera"
   int site_id = -1;    // the site named "optical_center"
   double target_width = 0, target_height = 0;  // metres
+  std::string compile_warning;  // MuJoCo's compiler warning text, empty when there was none
 };
 
 // Throws InputError (one line, naming the file) for a missing scene or texture, a texture that is
@@ -44,7 +45,7 @@ struct Scene {
 Scene LoadScene(const SceneOptions& options);
 
 // Compiles an MJCF file as is (no rewriting); same errors as LoadScene.
-ModelPtr LoadModel(const std::string& path);
+ModelPtr LoadModel(const std::string& path, std::string* compile_warning = nullptr);
 
 // Throws SetupError listing the MuJoCo warnings (d->warning[i].number != 0) raised so far.
 void CheckNoWarnings(const mjModel* m, const mjData* d);
