@@ -1,7 +1,7 @@
 // A resolved Scenario as JSON (for summary.json) and as YAML that parses back to it. The keys are
 // the schema's, so a run's summary doubles as a scenario file that reproduces it.
-#include <cmath>
-#include <cstdio>
+#include <charconv>
+#include <string>
 
 #include <yaml-cpp/yaml.h>
 
@@ -139,9 +139,10 @@ void Emit(YAML::Emitter& out, const json& j) {
   } else if (j.is_boolean()) {
     out << (j.get<bool>() ? "true" : "false");
   } else if (j.is_number_float()) {
+    // The shortest text that reads back to the same double: 0.1, not 0.10000000000000001.
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%.17g", j.get<double>());
-    out << buf;
+    auto res = std::to_chars(buf, buf + sizeof buf, j.get<double>());
+    out << std::string(buf, res.ptr);
   } else {
     out << j.dump();  // integers (and null, which the schema never holds)
   }

@@ -45,7 +45,7 @@ std::string ResolveFile(MapReader& r, const std::string& key, const std::string&
     candidates.push_back(rel);
   } else {
     candidates.push_back(fs::path(PMVS_SOURCE_DIR) / rel);
-    candidates.push_back(scenario_dir / rel);
+    candidates.push_back(fs::absolute(scenario_dir / rel).lexically_normal());
   }
   std::error_code ec;
   for (const auto& c : candidates) {
