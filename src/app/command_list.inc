@@ -1,2 +1,3 @@
 // The pmvs subcommands: one line each, PMVS_COMMAND(factory), defined in the named file.
 PMVS_COMMAND(AddMomentsCommand)  // cmd_moments.cc
+PMVS_COMMAND(AddRunCommand)      // cmd_run.cc

@@ -1,0 +1,3 @@
+// The servo-law registry: one line per law, PMVS_LAW(name, factory, description), defined in the
+// file named in the comment.
+PMVS_LAW(moments, MakeMomentsLaw, "photometric moments, v = -lambda pinv(L) (s - s*) (eq. 35)")  // moments_law.cc

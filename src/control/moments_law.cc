@@ -1,0 +1,93 @@
+// The paper's law: photometric-moment features s = (xn, yn, an, sx, sy, alpha) (eq. 30, or any
+// subset), v = -lambda pinv(L) (s - s*) (eq. 35). L is taken at the desired pose by default (the
+// paper's L_s*), at the current pose (with the simulator's true plane), or as their mean.
+#include <cmath>
+
+#include "control/servo_law.h"
+#include "control/twist_solver.h"
+#include "core/error.h"
+#include "features/feature.h"
+#include "moments/moments.h"
+
+namespace pmvs {
+namespace {
+
+class MomentsLaw : public ServoLaw {
+ public:
+  explicit MomentsLaw(const ServoConfig& c) : config_(c), mask_(DofMask(c.dof)) {
+    for (const std::string& f : c.features) FindFeature(f);  // unknown names fail early
+    if (c.interaction != "desired" && c.interaction != "current" && c.interaction != "mean") {
+      throw InputError("servo.interaction: '" + c.interaction +
+                       "' is not one of desired, current, mean");
+    }
+  }
+
+  void Teach(const GrayImage& desired, const Intrinsics& k, const Plane& plane) override {
+    zstar_ = 1 / plane.C;  // the desired plane is parallel: C = 1/Z*
+    const Moments m = ComputeMoments(desired, k, MomentOpts());
+    if (!(m(0, 0) > 0)) throw MathError("the desired image has no intensity (m00 = 0)");
+    area_star_ = m(0, 0);
+    s_star_ = StackFeatures(config_.features, MakeFeatureInput(m, plane, zstar_, area_star_));
+  }
+
+  ServoCommand Step(const ServoFrame& f) override {
+    ServoCommand out;
+    const Moments m = ComputeMoments(*f.image, f.k, MomentOpts());
+    out.m00 = m(0, 0);
+    out.s_star = s_star_.s;
+    if (!(m(0, 0) >= config_.lost_m00_fraction * area_star_)) {
+      out.status = LawStatus::kTargetLost;
+      out.message = "m00 = " + std::to_string(m(0, 0)) + " < " +
+                    std::to_string(config_.lost_m00_fraction) + " m00*";
+      return out;
+    }
+    const bool need_current = config_.interaction != "desired";
+    const Plane plane = need_current && f.true_plane ? *f.true_plane : Plane{0, 0, 1 / zstar_};
+    const FeatureVector s =
+        StackFeatures(config_.features, MakeFeatureInput(m, plane, zstar_, area_star_));
+    out.s = s.s;
+    out.e = FeatureError(s, s_star_);
+    out.error_norm = out.e.norm();
+    Eigen::MatrixXd L = s_star_.L;
+    if (config_.interaction == "current") L = s.L;
+    if (config_.interaction == "mean") L = 0.5 * (s.L + s_star_.L);
+    if (!out.e.allFinite() || !L.allFinite()) {
+      out.status = LawStatus::kNonFinite;
+      out.message = "non-finite features or interaction matrix";
+      return out;
+    }
+    const TwistSolution sol =
+        SolveTwist(L, out.e, mask_, ServoGain(config_, out.error_norm));
+    out.condition = sol.condition;
+    if (sol.singular) {
+      out.status = LawStatus::kSingular;
+      out.message = "interaction matrix singular (condition " + std::to_string(sol.condition) + ")";
+      return out;
+    }
+    out.v = sol.v;
+    out.phase = "moments";
+    return out;
+  }
+
+  std::vector<std::string> FeatureNames() const override { return config_.features; }
+
+ private:
+  static MomentOptions MomentOpts() {
+    MomentOptions o;  // I / 255, dA = 1 / (fx fy): m00 is an area on the normalised plane
+    o.order = kFeatureMomentOrder;
+    return o;
+  }
+
+  ServoConfig config_;
+  std::array<bool, 6> mask_;
+  double zstar_ = 1, area_star_ = 0;
+  FeatureVector s_star_;
+};
+
+}  // namespace
+
+std::unique_ptr<ServoLaw> MakeMomentsLaw(const ServoConfig& config) {
+  return std::make_unique<MomentsLaw>(config);
+}
+
+}  // namespace pmvs

@@ -1,0 +1,67 @@
+// The servo-law plugin interface. A law is taught the desired image, then turns each camera image
+// into a camera twist v_c (CV camera frame, DOMAIN.md). Laws are listed in control/law_list.inc;
+// adding one is one file, one line there and one test. The run loop installs the chosen law's
+// output as MuJoCo's mjcb_control (loop/control_callback.h).
+#pragma once
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/image.h"
+#include "core/intrinsics.h"
+#include "core/pose.h"
+#include "scenario/scenario.h"
+
+namespace pmvs {
+
+// What a law sees at one frame.
+struct ServoFrame {
+  const GrayImage* image = nullptr;  // gray 0..255, row 0 at the top
+  Intrinsics k;                      // the controller's intrinsics (calibration errors included)
+  int iteration = 0;
+  double t = 0;
+  // The true plane of the target in the current camera frame, from the simulator. Only the
+  // "current" interaction matrix uses it, and summary.json labels such runs as using it.
+  std::optional<Plane> true_plane;
+};
+
+enum class LawStatus { kOk, kTargetLost, kSingular, kNonFinite };
+const char* LawStatusName(LawStatus s);
+
+struct ServoCommand {
+  Vector6d v = Vector6d::Zero();  // camera twist; zero unless status is kOk
+  LawStatus status = LawStatus::kOk;
+  std::string message;            // why, when status is not kOk
+  Eigen::VectorXd s, s_star, e;   // the law's logged features (may be empty for dense laws)
+  double error_norm = 0;          // |e|, the quantity the convergence test uses
+  double condition = 0;           // condition number of the interaction matrix used
+  double m00 = 0;                 // photometric area of the current image (0 when unused)
+  std::string phase;              // e.g. "moments" or "luminance" for the hybrid law
+};
+
+class ServoLaw {
+ public:
+  virtual ~ServoLaw() = default;
+  // The desired image, with the controller's intrinsics and the plane at the desired pose.
+  virtual void Teach(const GrayImage& desired, const Intrinsics& k, const Plane& desired_plane) = 0;
+  virtual ServoCommand Step(const ServoFrame& frame) = 0;
+  // Names of the entries of ServoCommand::s (log.csv columns).
+  virtual std::vector<std::string> FeatureNames() const = 0;
+};
+
+using ServoLawFactory = std::unique_ptr<ServoLaw> (*)(const ServoConfig& config);
+
+struct ServoLawInfo {
+  std::string name;
+  ServoLawFactory make;
+  std::string description;
+};
+
+const std::vector<ServoLawInfo>& ServoLawRegistry();
+// Throws InputError naming servo.law and the registered laws.
+std::unique_ptr<ServoLaw> MakeServoLaw(const ServoConfig& config);
+
+}  // namespace pmvs

@@ -1,0 +1,32 @@
+// One servo run, the product's main job (issue 4): teach the desired image, start from the
+// initial pose, then per camera frame render -> features -> law -> twist, held and mapped to the
+// joints by mjcb_control over the physics steps until the next frame. Writes RUN_DIR/summary.json,
+// log.csv and frames/ (README, "Outputs").
+#pragma once
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "loop/run_status.h"
+#include "scenario/scenario.h"
+
+namespace pmvs {
+
+struct RunOptions {
+  std::string out_dir;     // empty: scenario.output.dir
+  bool progress = true;    // progress on stderr (a bar on a TTY, plain lines otherwise)
+  bool write_frames = true;
+};
+
+struct RunResult {
+  RunStatus status = RunStatus::kMaxIterations;
+  int iterations = 0;
+  nlohmann::json summary;  // what summary.json holds
+  std::string out_dir;
+};
+
+// Throws InputError / SetupError for problems found before the run starts (nothing is written
+// then); faults during the run end it with a status instead.
+RunResult RunServo(const Scenario& scenario, const RunOptions& options);
+
+}  // namespace pmvs

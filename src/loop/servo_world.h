@@ -1,0 +1,40 @@
+// The simulated world of one run: the MuJoCo scene (gantry, camera, textured target), its
+// renderer, and the poses the scenario asks for. The target frame used here is the CV one of
+// scenarios/README.md (x along texture columns, y down the rows, z into the target); the MJCF
+// body's frame has y up and z out of the face, so world_T_target = world_T_body * diag(1,-1,-1).
+#pragma once
+#include <memory>
+
+#include "core/intrinsics.h"
+#include "render/renderer.h"
+#include "robot/scene_loader.h"
+#include "scenario/scenario.h"
+
+namespace pmvs {
+
+struct ServoWorld {
+  Scene scene;
+  std::unique_ptr<Renderer> renderer;
+  Eigen::Isometry3d world_T_target = Eigen::Isometry3d::Identity();  // CV target frame
+  Intrinsics k;  // the true intrinsics of the rendered camera
+
+  mjModel* m() const { return scene.model.get(); }
+  mjData* d() const { return scene.data.get(); }
+  // world_T_camera (CV camera frame) from the optical-centre site.
+  Eigen::Isometry3d CameraPose() const;
+  // camera_T_target now.
+  Eigen::Isometry3d TargetInCamera() const;
+  GrayImage RenderGray() const;
+  // Moves the gantry so that the camera is at world_T_camera, at rest.
+  void PlaceCamera(const Eigen::Isometry3d& world_T_camera);
+};
+
+// Loads the scene with the scenario's texture, target size and pose, sets the camera's fovy,
+// physics timestep and joint-velocity limits, and starts the renderer. Throws InputError or
+// SetupError.
+std::unique_ptr<ServoWorld> CreateServoWorld(const Scenario& s);
+
+// The CV target frame from the MJCF body frame (and back: the flip is its own inverse).
+Eigen::Isometry3d BodyToCvTarget(const Eigen::Isometry3d& world_T_body);
+
+}  // namespace pmvs
