@@ -74,6 +74,7 @@ void Renderer::RenderRaw(const mjData* d, int camera_id, unsigned char* rgb, flo
   const mjrRect viewport = {0, 0, options_.width, options_.height};
   // mjv_updateScene only reads mjData; the C API is not const-correct.
   mjv_updateScene(model_, const_cast<mjData*>(d), &opt_, nullptr, &cam_, mjCAT_ALL, &scn_);
+  if (hook_) hook_(&scn_);
   mjr_render(viewport, &scn_, &con_);
   mjr_readPixels(rgb, depth, viewport, &con_);
 }

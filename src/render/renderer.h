@@ -2,6 +2,7 @@
 // rows bottom-up). One Renderer owns its GL context and MuJoCo's scene/render context; use it on
 // one thread.
 #pragma once
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -51,6 +52,11 @@ class Renderer {
   const GlContext& gl() const { return *gl_; }
   mjvOption& option() { return opt_; }
 
+  // Called after mjv_updateScene on every render: may append decorative geoms (markers in tests
+  // and videos) to the scene. Pass nullptr to clear.
+  using SceneHook = std::function<void(mjvScene*)>;
+  void set_scene_hook(SceneHook hook) { hook_ = std::move(hook); }
+
   // The bare MuJoCo loop, for the benchmark: update scene, render, read pixels bottom-up.
   void RenderRaw(const mjData* d, int camera_id, unsigned char* rgb, float* depth);
 
@@ -64,6 +70,7 @@ class Renderer {
   mjrContext con_;
   std::vector<unsigned char> rgb_;
   std::vector<float> depth_;
+  SceneHook hook_;
 };
 
 }  // namespace pmvs
