@@ -1,11 +1,18 @@
 find_package(benchmark REQUIRED)
 find_package(VISP QUIET)
 # bench/*_bench.cc: one Google Benchmark executable each. Run them with scripts/bench.
+# moments_bench needs only the math core (pmvs_math) with OpenCV and ViSP as references, so it
+# builds even while the simulator library (pmvs_sim) does not.
 file(GLOB _benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
 foreach(src ${_benches})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE pmvs_sim benchmark::benchmark)
+  if(name STREQUAL "moments_bench")
+    target_link_libraries(${name} PRIVATE pmvs_math ${OpenCV_LIBS} benchmark::benchmark)
+    target_include_directories(${name} PRIVATE ${OpenCV_INCLUDE_DIRS})
+  else()
+    target_link_libraries(${name} PRIVATE pmvs_sim benchmark::benchmark)
+  endif()
   if(VISP_FOUND)
     target_include_directories(${name} PRIVATE ${VISP_INCLUDE_DIRS})
     target_link_libraries(${name} PRIVATE ${VISP_LIBRARIES})

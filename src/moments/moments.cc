@@ -1,30 +1,36 @@
-// Separable evaluation of eq. (1): for every row v, the row sums S_p(v) = sum_u x_u^p I(u, v) are
-// one matrix product of the row block with a table of x^p; then m_pq = sum_v y_v^q S_p(v) is a
-// second, tiny product. About (order + 1) multiply-adds per pixel, all in Eigen's GEMM kernels.
+// Evaluation of eq. (1), m_pq = sum over pixels of x^p y^q I dA.
+//
+// Both pixel types take the same tiled path (8-bit is the hot one, see docs/benchmarks.md): exact
+// integer arithmetic inside tiles of kTile rows (double for float images), double across them.
+//  1. Vertical, integer: for the tile starting at row t, A_l(u) = sum_{i < kTile} C(i, l) I(u, t+i)
+//     for l = 0..n, with the binomial basis C(i, l) (<= C(15, 7) = 6435, so the products fit int16
+//     x int16 -> int32 multiply-adds, and A_l <= 255 C(16, l+1) < 2^22: exact, no overflow).
+//  2. Horizontal, double: G_pl = sum_u x_u^p A_l(u) for p + l <= n.
+//  3. Back to powers of y: y_{t+i} = Y + h i with h = 1/fy, so y^q = sum_r C(q,r) Y^(q-r) h^r i^r,
+//     and i^r = sum_l S2(r,l) l! C(i,l) (Stirling numbers of the second kind). Hence
+//     y^q = sum_l U_ql C(i, l) with U_ql = sum_{r=l..q} C(q,r) Y^(q-r) h^r S2(r,l) l!, a sum of
+//     terms that shrink like (kTile / fy)^r (no cancellation), and m_pq += sum_{l<=q} U_ql G_pl.
+// Per pixel that is about (n + 1) integer multiply-adds and (n+1)(n+2)/(2 kTile) double FMAs.
 #include "moments/moments.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/error.h"
+
+#if defined(__AVX512BW__)
+#include <immintrin.h>
+#endif
 
 namespace pmvs {
 namespace {
 
-constexpr int kBlockRows = 32;
-
-// Columns 0..order hold t^k for t = (i + first - c) / f.
-Eigen::MatrixXd PowerTable(int first, int count, double c, double f, int order) {
-  Eigen::MatrixXd P(count, order + 1);
-  for (int i = 0; i < count; ++i) {
-    const double t = (first + i - c) / f;
-    double tk = 1;
-    for (int k = 0; k <= order; ++k, tk *= t) P(i, k) = tk;
-  }
-  return P;
-}
+constexpr int kTile = 16;  // rows per integer tile; C(i, l) for i < 16 fits int16
 
 template <typename Image>
-Moments Compute(const Image& image, const Intrinsics& k, const MomentOptions& opt) {
+Roi CheckedRoi(const Image& image, const Intrinsics& k, const MomentOptions& opt) {
   if (image.rows() == 0 || image.cols() == 0) {
     throw InputError("moments: the image is empty (0 pixels)");
   }
@@ -39,18 +45,12 @@ Moments Compute(const Image& image, const Intrinsics& k, const MomentOptions& op
                      std::to_string(image.cols()) + "x" + std::to_string(image.rows()) +
                      " image");
   }
-  const int w = roi.u1 - roi.u0, h = roi.v1 - roi.v0, n = opt.order;
-  const Eigen::MatrixXd X = PowerTable(roi.u0, w, k.cx, k.fx, n);  // w x (n+1)
-  const Eigen::MatrixXd Y = PowerTable(roi.v0, h, k.cy, k.fy, n);  // h x (n+1)
-  Eigen::MatrixXd S(h, n + 1);                                     // S(v, p) = S_p(v)
-  Eigen::MatrixXd block(kBlockRows, w);
-  for (int v0 = 0; v0 < h; v0 += kBlockRows) {
-    const int rows = std::min(kBlockRows, h - v0);
-    block.topRows(rows) =
-        image.block(roi.v0 + v0, roi.u0, rows, w).template cast<double>().matrix();
-    S.middleRows(v0, rows).noalias() = block.topRows(rows) * X;
-  }
-  const Eigen::MatrixXd M = Y.transpose() * S;  // M(q, p) = sum_v y^q S_p(v)
+  return roi;
+}
+
+// M(q, p) = sum_v y^q S_p(v) -> Moments, with the intensity and pixel-area scale.
+Moments Finish(const Eigen::MatrixXd& M, const Intrinsics& k, const MomentOptions& opt) {
+  const int n = opt.order;
   const double scale = opt.intensity_scale * (opt.pixel_area ? k.pixel_area() : 1.0);
   Moments m(n);
   for (int p = 0; p <= n; ++p) {
@@ -59,14 +59,201 @@ Moments Compute(const Image& image, const Intrinsics& k, const MomentOptions& op
   return m;
 }
 
+// Binomial coefficients C(a, b) for a, b <= 16 (exact in double and in int).
+struct Binomials {
+  double c[17][17] = {};
+  Binomials() {
+    for (int a = 0; a <= 16; ++a) {
+      c[a][0] = 1;
+      for (int b = 1; b <= a; ++b) c[a][b] = c[a - 1][b - 1] + c[a - 1][b];
+    }
+  }
+};
+const Binomials kBinom;
+
+// S2(r, l) l!: the number of surjections of r onto l, so that i^r = sum_l S2(r,l) l! C(i,l).
+struct Surjections {
+  double s[13][13] = {};
+  Surjections() {
+    // S2(r, l) l! = l (S2(r-1, l-1) (l-1)! + S2(r-1, l) l!)
+    s[0][0] = 1;
+    for (int r = 1; r <= 12; ++r) {
+      for (int l = 1; l <= r; ++l) s[r][l] = l * (s[r - 1][l - 1] + s[r - 1][l]);
+    }
+  }
+};
+const Surjections kSurj;
+
+// Column layout of the tile buffers. The AVX-512 vertical pass pairs rows i and i+1 column by
+// column with an in-lane 16-bit unpack, so within every chunk of 32 columns it produces columns
+// {0-3, 8-11, 16-19, 24-27} then {4-7, 12-15, 20-23, 28-31}. The buffers (and the x^p table)
+// use that order in every build and for both pixel types, so the 8-bit and the float paths do the
+// same floating-point operations (integer-valued float images give bit-identical moments).
+constexpr int kChunk = 32;
+int Slot(int u, int w) {
+  const int full = w / kChunk * kChunk;
+  if (u >= full) return u;
+  const int c = u % kChunk, base = u - c;
+  const int lane = c / 8, within = c % 8;
+  return base + (within < 4 ? 0 : 16) + lane * 4 + within % 4;
+}
+
+// The vertical pass over one tile of `rows` rows (see the file comment) into A ((n + 1) x w,
+// row-major, slot order), overwritten. Generic version: exact for 8-bit and for integer-valued
+// float images (sums of products < 2^53).
+template <typename Pixel, typename Acc>
+void VerticalPassGeneric(const Pixel* first_row, Eigen::Index stride, int rows, int w, int n,
+                         Acc* A, std::vector<Acc>& natural) {
+  natural.assign(static_cast<std::size_t>(n + 1) * w, Acc(0));
+  for (int i = 0; i < rows; ++i) {
+    const Pixel* r = first_row + i * stride;
+    for (int l = 0; l <= std::min(n, i); ++l) {
+      const Acc c = static_cast<Acc>(kBinom.c[i][l]);
+      Acc* __restrict a = natural.data() + static_cast<std::size_t>(l) * w;
+      for (int u = 0; u < w; ++u) a[u] += c * static_cast<Acc>(r[u]);
+    }
+  }
+  for (int l = 0; l <= n; ++l) {
+    const Acc* src = natural.data() + static_cast<std::size_t>(l) * w;
+    Acc* dst = A + static_cast<std::size_t>(l) * w;
+    for (int u = 0; u < w; ++u) dst[Slot(u, w)] = src[u];
+  }
+}
+
+#if defined(__AVX512BW__)
+// 8-bit, AVX-512: two rows x 32 columns per step, int16 x int16 -> int32 multiply-add pairs.
+void VerticalPass8(const std::uint8_t* first_row, Eigen::Index stride, int rows, int w, int n,
+                   std::int32_t* A, std::vector<std::int32_t>& scratch) {
+  const int full = w / kChunk * kChunk;
+  const int pairs = (rows + 1) / 2;
+  // coef[j][l] = C(2j, l) in the low and C(2j+1, l) in the high 16 bits (0 past the last row).
+  std::int32_t coef[kTile / 2][13];
+  for (int j = 0; j < pairs; ++j) {
+    for (int l = 0; l <= n; ++l) {
+      const int c0 = static_cast<int>(kBinom.c[2 * j][l]);
+      const int c1 = 2 * j + 1 < rows ? static_cast<int>(kBinom.c[2 * j + 1][l]) : 0;
+      coef[j][l] = static_cast<std::int32_t>((static_cast<std::uint32_t>(c1) << 16) |
+                                             static_cast<std::uint32_t>(c0));
+    }
+  }
+  for (int u0 = 0; u0 < full; u0 += kChunk) {
+    __m512i lo[13], hi[13];
+    for (int l = 0; l <= n; ++l) lo[l] = hi[l] = _mm512_setzero_si512();
+    for (int j = 0; j < pairs; ++j) {
+      const std::uint8_t* r0 = first_row + (2 * j) * stride + u0;
+      const std::uint8_t* r1 = 2 * j + 1 < rows ? r0 + stride : r0;  // coefficient 0 then
+      const __m512i a =
+          _mm512_cvtepu8_epi16(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(r0)));
+      const __m512i b =
+          _mm512_cvtepu8_epi16(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(r1)));
+      const __m512i plo = _mm512_unpacklo_epi16(a, b), phi = _mm512_unpackhi_epi16(a, b);
+      const int lmax = std::min(n, 2 * j + 1);
+      for (int l = 0; l <= lmax; ++l) {
+        const __m512i c = _mm512_set1_epi32(coef[j][l]);
+#if defined(__AVX512VNNI__)
+        lo[l] = _mm512_dpwssd_epi32(lo[l], plo, c);
+        hi[l] = _mm512_dpwssd_epi32(hi[l], phi, c);
+#else
+        lo[l] = _mm512_add_epi32(lo[l], _mm512_madd_epi16(plo, c));
+        hi[l] = _mm512_add_epi32(hi[l], _mm512_madd_epi16(phi, c));
+#endif
+      }
+    }
+    for (int l = 0; l <= n; ++l) {
+      std::int32_t* dst = A + static_cast<std::size_t>(l) * w + u0;
+      _mm512_storeu_si512(dst, lo[l]);
+      _mm512_storeu_si512(dst + 16, hi[l]);
+    }
+  }
+  if (full < w) {  // the tail columns, natural order (Slot is the identity there)
+    const int tw = w - full;
+    scratch.assign(static_cast<std::size_t>(n + 1) * tw, 0);
+    for (int i = 0; i < rows; ++i) {
+      const std::uint8_t* r = first_row + i * stride + full;
+      for (int l = 0; l <= std::min(n, i); ++l) {
+        const std::int32_t c = static_cast<std::int32_t>(kBinom.c[i][l]);
+        for (int u = 0; u < tw; ++u) scratch[l * tw + u] += c * r[u];
+      }
+    }
+    for (int l = 0; l <= n; ++l)
+      std::copy_n(scratch.data() + l * tw, tw, A + static_cast<std::size_t>(l) * w + full);
+  }
+}
+#else
+void VerticalPass8(const std::uint8_t* first_row, Eigen::Index stride, int rows, int w, int n,
+                   std::int32_t* A, std::vector<std::int32_t>& scratch) {
+  VerticalPassGeneric(first_row, stride, rows, w, n, A, scratch);
+}
+#endif
+
+void VerticalPass(const std::uint8_t* first_row, Eigen::Index stride, int rows, int w, int n,
+                  std::int32_t* A, std::vector<std::int32_t>& scratch) {
+  VerticalPass8(first_row, stride, rows, w, n, A, scratch);
+}
+void VerticalPass(const float* first_row, Eigen::Index stride, int rows, int w, int n, double* A,
+                  std::vector<double>& scratch) {
+  VerticalPassGeneric(first_row, stride, rows, w, n, A, scratch);
+}
+
+template <typename Image, typename Acc>
+Moments ComputeTiled(const Image& image, const Intrinsics& k, const MomentOptions& opt) {
+  const Roi roi = CheckedRoi(image, k, opt);
+  const int w = roi.u1 - roi.u0, h = roi.v1 - roi.v0, n = opt.order;
+  // X(p, Slot(u)) = x_u^p, p-major so that each power is a contiguous row.
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> X(n + 1, w);
+  for (int u = 0; u < w; ++u) {
+    const double x = k.x(roi.u0 + u);
+    double xp = 1;
+    for (int p = 0; p <= n; ++p, xp *= x) X(p, Slot(u, w)) = xp;
+  }
+  std::vector<Acc> A(static_cast<std::size_t>(n + 1) * w), scratch;
+  Eigen::Matrix<double, 1, Eigen::Dynamic> Ad(w);
+  Eigen::MatrixXd G(n + 1, n + 1), U(n + 1, n + 1);
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + 1, n + 1);  // M(q, p)
+  const double hy = 1.0 / k.fy;
+  const Eigen::Index stride = image.cols();
+  for (int t = 0; t < h; t += kTile) {
+    const int rows = std::min(kTile, h - t);
+    VerticalPass(image.data() + (roi.v0 + t) * stride + roi.u0, stride, rows, w, n, A.data(),
+                 scratch);
+    // Horizontal: G(p, l) = sum_u x^p A_l(u), p + l <= n.
+    const int lmax = std::min(n, rows - 1);
+    for (int l = 0; l <= lmax; ++l) {
+      const Acc* a = A.data() + static_cast<std::size_t>(l) * w;
+      for (int u = 0; u < w; ++u) Ad(u) = static_cast<double>(a[u]);
+      for (int p = 0; p + l <= n; ++p) G(p, l) = X.row(p).dot(Ad);
+    }
+    // Back to powers of y: U(q, l) = sum_{r=l..q} C(q,r) Y^(q-r) h^r S2(r,l) l!.
+    const double Y = k.y(roi.v0 + t);
+    double Ypow[13], hpow[13];
+    Ypow[0] = hpow[0] = 1;
+    for (int r = 1; r <= n; ++r) Ypow[r] = Ypow[r - 1] * Y, hpow[r] = hpow[r - 1] * hy;
+    for (int q = 0; q <= n; ++q) {
+      for (int l = 0; l <= std::min(q, lmax); ++l) {
+        double s = 0;
+        for (int r = l; r <= q; ++r) s += kBinom.c[q][r] * Ypow[q - r] * hpow[r] * kSurj.s[r][l];
+        U(q, l) = s;
+      }
+    }
+    for (int q = 0; q <= n; ++q) {
+      for (int p = 0; p + q <= n; ++p) {
+        double s = 0;
+        for (int l = 0; l <= std::min(q, lmax); ++l) s += U(q, l) * G(p, l);
+        M(q, p) += s;
+      }
+    }
+  }
+  return Finish(M, k, opt);
+}
+
 }  // namespace
 
 Moments ComputeMoments(const Gray8Image& image, const Intrinsics& k, const MomentOptions& opt) {
-  return Compute(image, k, opt);
+  return ComputeTiled<Gray8Image, std::int32_t>(image, k, opt);
 }
 
 Moments ComputeMoments(const GrayImage& image, const Intrinsics& k, const MomentOptions& opt) {
-  return Compute(image, k, opt);
+  return ComputeTiled<GrayImage, double>(image, k, opt);
 }
 
 }  // namespace pmvs
