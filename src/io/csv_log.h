@@ -1,11 +1,10 @@
 // A CSV log with named columns, written one whole row per write() call, so that a run killed at
 // any moment leaves a valid file whose last line is a complete row.
 #pragma once
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace pmvs {
 

@@ -3,12 +3,11 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <stdexcept>
-#include <vector>
-
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
+#include <vector>
 
 #include "core/error.h"
 #include "io/atomic_file.h"
@@ -18,7 +17,8 @@ namespace {
 
 cv::Mat Decode(const std::string& path, int flags) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": image file not found");
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(path + ": image file not found");
   cv::Mat m;
   try {
     m = cv::imread(path, flags);
@@ -40,7 +40,8 @@ void Encode(const std::string& path, const cv::Mat& m) {
     throw InputError(path + ": cannot encode PNG: " + e.msg);
   }
   if (!ok) throw InputError(path + ": cannot encode PNG");
-  WriteFileAtomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  WriteFileAtomic(path,
+                  std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace
@@ -71,7 +72,8 @@ GrayImage ReadGrayImage(const std::string& path) {
 RgbImage ReadTexturePng(const std::string& path) {
   static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": texture file not found");
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(path + ": texture file not found");
   std::ifstream in(path, std::ios::binary);
   unsigned char head[8] = {};
   in.read(reinterpret_cast<char*>(head), 8);

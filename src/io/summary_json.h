@@ -1,8 +1,7 @@
 // JSON files (summary.json and friends), written atomically.
 #pragma once
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace pmvs {
 

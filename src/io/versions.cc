@@ -1,11 +1,11 @@
 #include "io/versions.h"
 
-#include <string>
+#include <mujoco/mujoco.h>
+#include <spdlog/version.h>
 
 #include <Eigen/Core>
-#include <mujoco/mujoco.h>
 #include <opencv2/core/version.hpp>
-#include <spdlog/version.h>
+#include <string>
 
 namespace pmvs {
 namespace {
@@ -46,8 +46,8 @@ nlohmann::json SoftwareVersions() {
 #else
   j["yaml_cpp"] = "unknown (no version macro in its headers)";
 #endif
-  j["nlohmann_json"] = Dotted(NLOHMANN_JSON_VERSION_MAJOR, NLOHMANN_JSON_VERSION_MINOR,
-                              NLOHMANN_JSON_VERSION_PATCH);
+  j["nlohmann_json"] =
+      Dotted(NLOHMANN_JSON_VERSION_MAJOR, NLOHMANN_JSON_VERSION_MINOR, NLOHMANN_JSON_VERSION_PATCH);
   j["spdlog"] = Dotted(SPDLOG_VER_MAJOR, SPDLOG_VER_MINOR, SPDLOG_VER_PATCH);
   j["compiler"] = Compiler();
 #ifdef NDEBUG

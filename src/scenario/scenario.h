@@ -2,13 +2,12 @@
 // 6-DOF simulation. scenarios/README.md documents every key; the parser (scenario_parse.cc) is
 // strict, so a typo in a key is an error rather than a silently ignored setting.
 #pragma once
+#include <Eigen/Core>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <nlohmann/json.hpp>
 
 #include "core/pose.h"
 
@@ -30,7 +29,7 @@ struct TargetConfig {
 };
 
 struct DesiredConfig {
-  double depth_m = 0.8;       // Z*
+  double depth_m = 0.8;        // Z*
   double rotation_deg = 10.0;  // target rotation about the optical axis: R* = Rz(rotation_deg)
 };
 
@@ -52,8 +51,8 @@ struct LuminanceConfig {
   int border_px = 10;  // pixels ignored along the image border (the gradients need neighbours)
   double mu_initial = 0.01;
   double mu_final = 1e-4;
-  int switch_iteration = 90;      // iteration at which mu goes from mu_initial to mu_final
-  std::optional<double> gain;     // lambda of the luminance law; unset = servo.gain
+  int switch_iteration = 90;   // iteration at which mu goes from mu_initial to mu_final
+  std::optional<double> gain;  // lambda of the luminance law; unset = servo.gain
   std::string method = "levenberg_marquardt";  // or "gauss_newton"
 };
 
@@ -81,8 +80,8 @@ struct ServoConfig {
   AdaptiveGainConfig adaptive_gain;
   std::string interaction = "desired";  // L at "desired", "current", or "mean" of the two
   int max_iterations = 1500;
-  double tolerance = 1e-6;        // converged when |s - s*| < tolerance
-  double still_velocity = 1e-4;   // |v| below which the camera counts as nearly still
+  double tolerance = 1e-6;       // converged when |s - s*| < tolerance
+  double still_velocity = 1e-4;  // |v| below which the camera counts as nearly still
   LuminanceConfig luminance;
   HybridConfig hybrid;
   BorderConfig border;
@@ -145,7 +144,7 @@ struct Occluder {
 // A rectangle of the texture painted over for the whole run (but not in the desired image).
 struct StaticOcclusion {
   Eigen::Vector4d rect_uv = Eigen::Vector4d(0.0, 0.0, 0.0, 0.0);  // u0 v0 u1 v1, texture fraction
-  double gray = 0.0;  // 0..255
+  double gray = 0.0;                                              // 0..255
 };
 
 struct SensorPerturbation {
@@ -184,7 +183,7 @@ struct Perturbations {
 };
 
 struct OutputConfig {
-  std::string dir;      // default "runs/<name>", relative to the working directory
+  std::string dir;       // default "runs/<name>", relative to the working directory
   int frame_every = 10;  // save every n-th frame; 0 = only initial, desired and final
   bool save_diff = true;
   bool report = false;

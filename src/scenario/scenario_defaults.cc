@@ -8,7 +8,8 @@
 namespace pmvs {
 
 const std::string& DefaultScenarioText() {
-  static const std::string kText = R"yaml(# The paper's simulation (section IV): 6 DOF, all six moment features, from
+  static const std::string kText =
+      R"yaml(# The paper's simulation (section IV): 6 DOF, all six moment features, from
 # dT = [10, 10, 70] cm and dR = [20, 20, 30] deg. In the desired pose the camera is parallel to the
 # target and turned 10 deg about its optical axis. The paper does not give Z* for the simulation;
 # 0.8 m is the value of its experiments B1 and B2. This file is also the built-in default scenario

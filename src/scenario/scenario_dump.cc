@@ -1,9 +1,9 @@
 // A resolved Scenario as JSON (for summary.json) and as YAML that parses back to it. The keys are
 // the schema's, so a run's summary doubles as a scenario file that reproduces it.
+#include <yaml-cpp/yaml.h>
+
 #include <charconv>
 #include <string>
-
-#include <yaml-cpp/yaml.h>
 
 #include "scenario/scenario.h"
 
@@ -62,7 +62,8 @@ json PerturbationsJson(const Perturbations& p) {
   j["occluders"] = json::array();
   for (const auto& o : p.occluders) {
     json path = json::array();
-    for (const auto& w : o.path) path.push_back({{"t_s", w.t_s}, {"position_m", Vec(w.position_m)}});
+    for (const auto& w : o.path)
+      path.push_back({{"t_s", w.t_s}, {"position_m", Vec(w.position_m)}});
     j["occluders"].push_back(
         {{"shape", o.shape}, {"size", Vec(o.size)}, {"rgba", Vec(o.rgba)}, {"path", path}});
   }
@@ -71,16 +72,14 @@ json PerturbationsJson(const Perturbations& p) {
     j["static_occlusion"].push_back({{"rect_uv", Vec(s.rect_uv)}, {"gray", s.gray}});
   }
   const SensorPerturbation& s = p.sensor;
-  j["sensor"] = {{"noise_sigma", s.noise_sigma},     {"quantize", s.quantize},
-                 {"blur_sigma_px", s.blur_sigma_px}, {"vignetting", s.vignetting},
+  j["sensor"] = {{"noise_sigma", s.noise_sigma},       {"quantize", s.quantize},
+                 {"blur_sigma_px", s.blur_sigma_px},   {"vignetting", s.vignetting},
                  {"latency_frames", s.latency_frames}, {"seed", s.seed}};
   const CalibrationPerturbation& c = p.calibration;
-  j["calibration"] = {{"fx_scale", c.fx_scale},
-                      {"fy_scale", c.fy_scale},
-                      {"cx_offset_px", c.cx_offset_px},
-                      {"cy_offset_px", c.cy_offset_px},
-                      {"zstar_scale", c.zstar_scale},
-                      {"hand_eye_rotation_deg", Vec(c.hand_eye_rotation_deg)}};
+  j["calibration"] = {
+      {"fx_scale", c.fx_scale},         {"fy_scale", c.fy_scale},
+      {"cx_offset_px", c.cx_offset_px}, {"cy_offset_px", c.cy_offset_px},
+      {"zstar_scale", c.zstar_scale},   {"hand_eye_rotation_deg", Vec(c.hand_eye_rotation_deg)}};
   json r = json::object();
   PutOpt(r, "joint_velocity_saturation", p.robot.joint_velocity_saturation);
   PutOpt(r, "control_rate_hz", p.robot.control_rate_hz);
@@ -157,12 +156,12 @@ json ToJson(const Scenario& s) {
   j["scene"] = s.scene;
   j["texture"] = s.texture;
   const CameraConfig& c = s.camera;
-  j["camera"] = {{"width", c.width},       {"height", c.height}, {"fovy_deg", c.fovy_deg},
-                 {"rate_hz", c.rate_hz},   {"msaa", c.msaa},     {"gl", c.gl}};
-  j["target"] = {{"size_m", s.target.size_m},
-                 {"pose",
-                  {{"position_m", Vec(s.target.position_m)},
-                   {"rotation_deg", Vec(s.target.rotation_deg)}}}};
+  j["camera"] = {{"width", c.width},     {"height", c.height}, {"fovy_deg", c.fovy_deg},
+                 {"rate_hz", c.rate_hz}, {"msaa", c.msaa},     {"gl", c.gl}};
+  j["target"] = {
+      {"size_m", s.target.size_m},
+      {"pose",
+       {{"position_m", Vec(s.target.position_m)}, {"rotation_deg", Vec(s.target.rotation_deg)}}}};
   j["desired"] = {{"depth_m", s.desired.depth_m}, {"rotation_deg", s.desired.rotation_deg}};
   j["initial"] = {{"translation_m", Vec(s.initial.translation_m)},
                   {"rotation_deg", Vec(s.initial.rotation_deg)}};

@@ -1,9 +1,9 @@
 // Pieces of the scenario parser shared between its files; not for use outside src/scenario.
 #pragma once
+#include <yaml-cpp/yaml.h>
+
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "scenario/scenario.h"
 #include "scenario/scenario_yaml.h"

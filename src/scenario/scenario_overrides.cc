@@ -37,8 +37,8 @@ void SetAt(YAML::Node node, const std::vector<std::string>& parts, std::size_t i
   const bool last = i + 1 == parts.size();
   if (node.IsSequence()) {
     if (!IsIndex(part) || std::stoul(part) >= node.size()) {
-      Bad(arg, *path + " is a sequence of " + std::to_string(node.size()) +
-                   " items; \"" + part + "\" is not an index into it");
+      Bad(arg, *path + " is a sequence of " + std::to_string(node.size()) + " items; \"" + part +
+                   "\" is not an index into it");
     }
     std::size_t k = std::stoul(part);
     *path += "[" + part + "]";

@@ -136,8 +136,8 @@ void ParseServo(MapReader r, ServoConfig* s) {
 void ParseRobot(MapReader r, RobotConfig* c) {
   YAML::Node n = r.Get("joint_velocity_limit");
   if (n.IsDefined()) {
-    c->joint_velocity_limit = scenario_yaml::ReadVector(r.ctx(), n, r.PathOf("joint_velocity_limit"),
-                                                        6, Positive(), /*scalar_ok=*/true);
+    c->joint_velocity_limit = scenario_yaml::ReadVector(
+        r.ctx(), n, r.PathOf("joint_velocity_limit"), 6, Positive(), /*scalar_ok=*/true);
   }
   r.Double("damping", &c->damping, NonNegative());
   r.Finish();
@@ -158,7 +158,8 @@ Scenario ParseTree(YAML::Node root, const std::string& source, const fs::path& s
                    const std::vector<std::string>& sets) {
   Context ctx{source, {}};
   if (root.IsNull()) root.reset(YAML::Node(YAML::NodeType::Map));
-  if (!root.IsMap()) Fail(ctx, "", root, "a scenario must be a YAML map, got " + scenario_yaml::Describe(root));
+  if (!root.IsMap())
+    Fail(ctx, "", root, "a scenario must be a YAML map, got " + scenario_yaml::Describe(root));
   scenario_internal::ApplyOverrides(root, sets, &ctx);
 
   Scenario s;
@@ -203,7 +204,8 @@ Scenario ParseTree(YAML::Node root, const std::string& source, const fs::path& s
     p.Finish();
   }
   ParseRobot(MapReader(ctx, r.Get("robot"), "robot"), &s.robot);
-  s.perturbations = scenario_internal::ParsePerturbations(ctx, r.Get("perturbations"), "perturbations");
+  s.perturbations =
+      scenario_internal::ParsePerturbations(ctx, r.Get("perturbations"), "perturbations");
   ParseOutput(MapReader(ctx, r.Get("output"), "output"), &s.output);
   if (s.output.dir.empty()) s.output.dir = "runs/" + s.name;
   r.Finish();

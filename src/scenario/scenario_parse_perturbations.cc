@@ -56,7 +56,8 @@ LightingEvent ParseLight(const Context& ctx, const YAML::Node& node, const std::
     }
   }
   if (!e.diffuse && !e.ambient && !e.specular && !e.position && !e.direction) {
-    Fail(ctx, path, node, "changes nothing: give diffuse, ambient, specular, position or direction");
+    Fail(ctx, path, node,
+         "changes nothing: give diffuse, ambient, specular, position or direction");
   }
   r.Finish();
   return e;
@@ -78,11 +79,13 @@ Occluder ParseOccluder(const Context& ctx, const YAML::Node& node, const std::st
   r.OneOf("shape", &o.shape, {"box", "sphere", "cylinder"});
   r.Vec3("size", &o.size, Positive());
   YAML::Node rgba = r.Get("rgba");
-  if (rgba.IsDefined()) o.rgba = scenario_yaml::ReadVector(ctx, rgba, r.PathOf("rgba"), 4, Fraction());
+  if (rgba.IsDefined())
+    o.rgba = scenario_yaml::ReadVector(ctx, rgba, r.PathOf("rgba"), 4, Fraction());
   const std::string path_key = r.PathOf("path");
   YAML::Node path_node = r.Get("path");
   auto points = scenario_yaml::ReadSequence(ctx, path_node, path_key);
-  if (points.empty()) Fail(ctx, path_key, path_node, "needs at least one waypoint {t_s, position_m}");
+  if (points.empty())
+    Fail(ctx, path_key, path_node, "needs at least one waypoint {t_s, position_m}");
   for (std::size_t i = 0; i < points.size(); ++i) {
     OccluderWaypoint w;
     MapReader p(ctx, points[i], Item(path_key, i));

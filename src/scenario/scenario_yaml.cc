@@ -105,7 +105,8 @@ double ReadDouble(const Context& ctx, const YAML::Node& node, const std::string&
                   const Range& range) {
   std::optional<double> v;
   if (IsPlainScalar(node)) v = ParseNumber(node.Scalar());
-  if (!v || !InRange(*v, range)) Fail(ctx, path, node, std::string(range.words) + ", got " + Describe(node));
+  if (!v || !InRange(*v, range))
+    Fail(ctx, path, node, std::string(range.words) + ", got " + Describe(node));
   return *v;
 }
 

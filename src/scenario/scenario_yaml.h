@@ -2,14 +2,14 @@
 // one line, "<source>: <key.path>: <what was expected>, got <what was there> (line N)", where the
 // source is the scenario file, or the --set argument that put the value there.
 #pragma once
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
 #include <map>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <yaml-cpp/yaml.h>
 
 namespace pmvs::scenario_yaml {
 

@@ -1,13 +1,13 @@
 // The io layer: atomic writes leave no temporary files, bad folders fail up front, CSV rows are
 // whole and deterministic, and bad images are InputErrors naming the file.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <string>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "core/error.h"
 #include "core/image.h"
@@ -81,15 +81,19 @@ TEST(IoTest, CsvRows) {
     log.Add(0).Add(0.1).Add(Eigen::Vector3d(1.0, -2.5, 1e-17)).Add("ok").EndRow();
     // Every row is on disk as soon as it ends, before Close.
     EXPECT_EQ(ReadText(path), "iter,t,s_0,s_1,s_2,status\n0,0.1,1,-2.5,1e-17,ok\n");
-    log.Add(1).Add(std::numeric_limits<double>::quiet_NaN()).Add(Eigen::Vector3d(0, 0, 0))
-        .Add("lost, \"badly\"").EndRow();
+    log.Add(1)
+        .Add(std::numeric_limits<double>::quiet_NaN())
+        .Add(Eigen::Vector3d(0, 0, 0))
+        .Add("lost, \"badly\"")
+        .EndRow();
     EXPECT_EQ(log.rows(), 2);
     log.Add(2);
     EXPECT_THROW(log.EndRow(), std::logic_error);  // too few cells: nothing written
     log.Close();
   }
-  EXPECT_EQ(ReadText(path),
-            "iter,t,s_0,s_1,s_2,status\n0,0.1,1,-2.5,1e-17,ok\n1,nan,0,0,0,\"lost, \"\"badly\"\"\"\n");
+  EXPECT_EQ(
+      ReadText(path),
+      "iter,t,s_0,s_1,s_2,status\n0,0.1,1,-2.5,1e-17,ok\n1,nan,0,0,0,\"lost, \"\"badly\"\"\"\n");
 }
 
 TEST(IoTest, CsvNumbersRoundTrip) {
@@ -170,7 +174,8 @@ TEST(IoTest, ImageReadErrorsNameTheFile) {
 
 TEST(IoTest, SixteenBitImagesScaleTo255) {
   const std::string pgm = test::ScratchDir("io_16") + "/deep.pgm";
-  std::ofstream(pgm, std::ios::binary) << "P5\n2 1\n65535\n" << '\xff' << '\xff' << '\x00' << '\x00';
+  std::ofstream(pgm, std::ios::binary) << "P5\n2 1\n65535\n"
+                                       << '\xff' << '\xff' << '\x00' << '\x00';
   GrayImage g = ReadGrayImage(pgm);
   EXPECT_FLOAT_EQ(g(0, 0), 255);
   EXPECT_FLOAT_EQ(g(0, 1), 0);

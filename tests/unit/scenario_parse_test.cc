@@ -1,11 +1,11 @@
 // The scenario schema: the shipped files load, the built-in default equals the paper file, every
 // kind of bad input is an InputError naming the file and the key path, and --set works.
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "core/error.h"
 #include "scenario/scenario.h"
@@ -15,10 +15,10 @@ namespace pmvs {
 namespace {
 
 // gtest alone (no gmock): a substring check that prints the message on failure.
-#define EXPECT_CONTAINS(text, sub)                                             \
-  do {                                                                         \
-    const std::string text_ = (text);                                          \
-    EXPECT_NE(text_.find(sub), std::string::npos) << "message: " << text_;     \
+#define EXPECT_CONTAINS(text, sub)                                         \
+  do {                                                                     \
+    const std::string text_ = (text);                                      \
+    EXPECT_NE(text_.find(sub), std::string::npos) << "message: " << text_; \
   } while (0)
 
 std::string ReadText(const std::string& path) {
@@ -91,12 +91,15 @@ TEST(ScenarioParseTest, NegativeGainMessage) {
 TEST(ScenarioParseTest, ErrorsNameTheKeyPath) {
   EXPECT_CONTAINS(ErrorOf("servo:\n  gainn: 1\n"), "scenarios/x.yaml: servo.gainn: unknown key");
   EXPECT_CONTAINS(ErrorOf("colour: red\n"), ": colour: unknown key");
-  EXPECT_CONTAINS(ErrorOf("camera:\n  width: abc\n"), "camera.width: must be an integer in [1, 16384], got abc");
-  EXPECT_CONTAINS(ErrorOf("camera:\n  width: 0\n"), "camera.width: must be an integer in [1, 16384], got 0");
+  EXPECT_CONTAINS(ErrorOf("camera:\n  width: abc\n"),
+                  "camera.width: must be an integer in [1, 16384], got abc");
+  EXPECT_CONTAINS(ErrorOf("camera:\n  width: 0\n"),
+                  "camera.width: must be an integer in [1, 16384], got 0");
   EXPECT_CONTAINS(ErrorOf("camera:\n  height: 2.5\n"), "camera.height:");
   EXPECT_CONTAINS(ErrorOf("camera:\n  fovy_deg: 180\n"), "camera.fovy_deg:");
   EXPECT_CONTAINS(ErrorOf("camera:\n  msaa: 32\n"), "camera.msaa: must be an integer in [0, 16]");
-  EXPECT_CONTAINS(ErrorOf("servo:\n  gain: .nan\n"), "servo.gain: must be a positive finite number, got .nan");
+  EXPECT_CONTAINS(ErrorOf("servo:\n  gain: .nan\n"),
+                  "servo.gain: must be a positive finite number, got .nan");
   EXPECT_CONTAINS(ErrorOf("servo:\n  gain: .inf\n"), "servo.gain:");
   EXPECT_CONTAINS(ErrorOf("servo:\n  gain: \"0.5\"\n"), "servo.gain:");
   EXPECT_CONTAINS(ErrorOf("servo:\n  gain: [1]\n"), "got a sequence");
@@ -104,12 +107,16 @@ TEST(ScenarioParseTest, ErrorsNameTheKeyPath) {
   EXPECT_CONTAINS(ErrorOf("servo:\n  features: [xn, zz]\n"), "servo.features[1]: must be one of");
   EXPECT_CONTAINS(ErrorOf("servo:\n  features: [xn, xn]\n"), "servo.features[1]: repeats");
   EXPECT_CONTAINS(ErrorOf("servo:\n  dof: []\n"), "servo.dof:");
-  EXPECT_CONTAINS(ErrorOf("servo:\n  interaction: sometimes\n"), "servo.interaction: must be one of");
+  EXPECT_CONTAINS(ErrorOf("servo:\n  interaction: sometimes\n"),
+                  "servo.interaction: must be one of");
   EXPECT_CONTAINS(ErrorOf("servo:\n  border:\n    policy: panic\n"), "servo.border.policy:");
-  EXPECT_CONTAINS(ErrorOf("servo:\n  adaptive_gain:\n    enabled: maybe\n"), "servo.adaptive_gain.enabled: must be true or false");
-  EXPECT_CONTAINS(ErrorOf("initial:\n  translation_m: [0, 0]\n"), "initial.translation_m: must be a sequence of 3 numbers");
+  EXPECT_CONTAINS(ErrorOf("servo:\n  adaptive_gain:\n    enabled: maybe\n"),
+                  "servo.adaptive_gain.enabled: must be true or false");
+  EXPECT_CONTAINS(ErrorOf("initial:\n  translation_m: [0, 0]\n"),
+                  "initial.translation_m: must be a sequence of 3 numbers");
   EXPECT_CONTAINS(ErrorOf("initial:\n  rotation_deg: [0, .nan, 0]\n"), "initial.rotation_deg[1]:");
-  EXPECT_CONTAINS(ErrorOf("robot:\n  joint_velocity_limit: [1, 1]\n"), "robot.joint_velocity_limit:");
+  EXPECT_CONTAINS(ErrorOf("robot:\n  joint_velocity_limit: [1, 1]\n"),
+                  "robot.joint_velocity_limit:");
   EXPECT_CONTAINS(ErrorOf("physics:\n  timestep: 0.1\n"), "physics.timestep: must not exceed");
   EXPECT_CONTAINS(ErrorOf("name: \"a/b\"\n"), "name:");
   EXPECT_CONTAINS(ErrorOf("servo:\n  gain: 1\n  gain: 2\n"), "servo.gain: repeated key");
@@ -117,7 +124,8 @@ TEST(ScenarioParseTest, ErrorsNameTheKeyPath) {
 }
 
 TEST(ScenarioParseTest, MissingFilesNameTheKey) {
-  EXPECT_CONTAINS(ErrorOf("scene: models/nope.xml\n"), "scenarios/x.yaml: scene: file not found: models/nope.xml");
+  EXPECT_CONTAINS(ErrorOf("scene: models/nope.xml\n"),
+                  "scenarios/x.yaml: scene: file not found: models/nope.xml");
   EXPECT_CONTAINS(ErrorOf("texture: nope.png\n"), "texture: file not found");
   EXPECT_THROW(LoadScenario("/nonexistent/scenario.yaml"), InputError);
 }
@@ -141,10 +149,10 @@ TEST(ScenarioParseTest, MalformedYamlGivesLineAndColumn) {
 }
 
 TEST(ScenarioParseTest, SetOverrides) {
-  Scenario s = ParseScenario("servo:\n  gain: 0.3\n", "x.yaml",
-                             {"servo.gain=0.9", "initial.translation_m=[0,0,0.2]",
-                              "perturbations.sensor.noise_sigma=2", "camera.gl=egl",
-                              "servo.dof=[vx, vy]", "servo.adaptive_gain={enabled: true}"});
+  Scenario s = ParseScenario(
+      "servo:\n  gain: 0.3\n", "x.yaml",
+      {"servo.gain=0.9", "initial.translation_m=[0,0,0.2]", "perturbations.sensor.noise_sigma=2",
+       "camera.gl=egl", "servo.dof=[vx, vy]", "servo.adaptive_gain={enabled: true}"});
   EXPECT_DOUBLE_EQ(s.servo.gain, 0.9);
   EXPECT_TRUE(s.initial.translation_m.isApprox(Eigen::Vector3d(0, 0, 0.2)));
   EXPECT_DOUBLE_EQ(s.perturbations.sensor.noise_sigma, 2);
@@ -153,19 +161,22 @@ TEST(ScenarioParseTest, SetOverrides) {
   EXPECT_TRUE(s.servo.adaptive_gain.enabled);
   EXPECT_EQ(s.sets.size(), 6u);
   // An index reaches into a list.
-  Scenario l = ParseScenario(
-      "perturbations:\n  lighting:\n    - {light: all, start_s: 1, diffuse: 0.5}\n", "x.yaml",
-      {"perturbations.lighting.0.start_s=2.5"});
+  Scenario l =
+      ParseScenario("perturbations:\n  lighting:\n    - {light: all, start_s: 1, diffuse: 0.5}\n",
+                    "x.yaml", {"perturbations.lighting.0.start_s=2.5"});
   EXPECT_DOUBLE_EQ(l.perturbations.lighting[0].start_s, 2.5);
 }
 
 TEST(ScenarioParseTest, BadSetsAreErrors) {
-  EXPECT_CONTAINS(ErrorOf("", {"servo.gainn=0.5"}), "--set servo.gainn=0.5: servo.gainn: unknown key");
-  EXPECT_CONTAINS(ErrorOf("", {"servo.gain=-2"}), "--set servo.gain=-2: servo.gain: must be a positive finite number, got -2");
+  EXPECT_CONTAINS(ErrorOf("", {"servo.gainn=0.5"}),
+                  "--set servo.gainn=0.5: servo.gainn: unknown key");
+  EXPECT_CONTAINS(ErrorOf("", {"servo.gain=-2"}),
+                  "--set servo.gain=-2: servo.gain: must be a positive finite number, got -2");
   EXPECT_CONTAINS(ErrorOf("", {"servo.gain"}), "--set servo.gain: expected key.path=value");
   EXPECT_CONTAINS(ErrorOf("", {"servo.gain="}), "--set servo.gain=: needs a value");
   EXPECT_CONTAINS(ErrorOf("", {"servo..gain=1"}), "empty component");
-  EXPECT_CONTAINS(ErrorOf("servo:\n  gain: 1\n", {"servo.gain.x=1"}), "servo.gain is a single value");
+  EXPECT_CONTAINS(ErrorOf("servo:\n  gain: 1\n", {"servo.gain.x=1"}),
+                  "servo.gain is a single value");
   EXPECT_CONTAINS(ErrorOf("", {"initial.translation_m=[0,0"}), "not valid YAML");
   EXPECT_CONTAINS(ErrorOf("", {"perturbations.lighting.0.start_s=1"}), "perturbations.lighting");
 }
@@ -209,22 +220,35 @@ perturbations:
 }
 
 TEST(ScenarioParseTest, BadPerturbations) {
-  EXPECT_CONTAINS(ErrorOf("perturbations:\n  lighting:\n    - {light: all, start_s: 2, end_s: 1, diffuse: 1}\n"), "perturbations.lighting[0].end_s: must be later than start_s");
-  EXPECT_CONTAINS(ErrorOf("perturbations:\n  lighting:\n    - {light: all, kind: ramp, diffuse: 1}\n"), "perturbations.lighting[0].end_s: a ramp needs end_s");
+  EXPECT_CONTAINS(
+      ErrorOf(
+          "perturbations:\n  lighting:\n    - {light: all, start_s: 2, end_s: 1, diffuse: 1}\n"),
+      "perturbations.lighting[0].end_s: must be later than start_s");
+  EXPECT_CONTAINS(
+      ErrorOf("perturbations:\n  lighting:\n    - {light: all, kind: ramp, diffuse: 1}\n"),
+      "perturbations.lighting[0].end_s: a ramp needs end_s");
   EXPECT_CONTAINS(ErrorOf("perturbations:\n  lighting:\n    - {light: all}\n"), "changes nothing");
-  EXPECT_CONTAINS(ErrorOf("perturbations:\n  teach_lighting:\n    - {light: all, start_s: 1, diffuse: 1}\n"), "perturbations.teach_lighting[0].start_s: unknown key");
-  EXPECT_CONTAINS(ErrorOf("perturbations:\n  static_occlusion: {rect_uv: [0.5, 0, 0.2, 1]}\n"), "perturbations.static_occlusion.rect_uv: must have u0 < u1");
-  EXPECT_CONTAINS(ErrorOf("perturbations:\n  occluders:\n    - {shape: cone, path: [{t_s: 0, position_m: [0,0,0]}]}\n"), "perturbations.occluders[0].shape:");
-  EXPECT_CONTAINS(ErrorOf("perturbations:\n  occluders:\n    - {shape: box}\n"), "perturbations.occluders[0].path: needs at least one waypoint");
-  EXPECT_CONTAINS(ErrorOf("perturbations:\n  sensor: {noise_sigma: -1}\n"), "perturbations.sensor.noise_sigma: must be a non-negative");
+  EXPECT_CONTAINS(
+      ErrorOf("perturbations:\n  teach_lighting:\n    - {light: all, start_s: 1, diffuse: 1}\n"),
+      "perturbations.teach_lighting[0].start_s: unknown key");
+  EXPECT_CONTAINS(ErrorOf("perturbations:\n  static_occlusion: {rect_uv: [0.5, 0, 0.2, 1]}\n"),
+                  "perturbations.static_occlusion.rect_uv: must have u0 < u1");
+  EXPECT_CONTAINS(ErrorOf("perturbations:\n  occluders:\n    - {shape: cone, path: [{t_s: 0, "
+                          "position_m: [0,0,0]}]}\n"),
+                  "perturbations.occluders[0].shape:");
+  EXPECT_CONTAINS(ErrorOf("perturbations:\n  occluders:\n    - {shape: box}\n"),
+                  "perturbations.occluders[0].path: needs at least one waypoint");
+  EXPECT_CONTAINS(ErrorOf("perturbations:\n  sensor: {noise_sigma: -1}\n"),
+                  "perturbations.sensor.noise_sigma: must be a non-negative");
   EXPECT_CONTAINS(ErrorOf("perturbations:\n  wind: 3\n"), "perturbations.wind: unknown key");
 }
 
 TEST(ScenarioParseTest, YamlRoundTrip) {
-  Scenario s = LoadScenario(test::SourcePath("scenarios/paper_b2_6dof.yaml"),
-                            {"perturbations.sensor.noise_sigma=0.1",
-                             "perturbations.lighting=[{light: all, start_s: 1, diffuse: [0.7, 0.8, 0.9]}]",
-                             "description=\"with: colons, and \\\"quotes\\\"\"", "servo.luminance.gain=3"});
+  Scenario s =
+      LoadScenario(test::SourcePath("scenarios/paper_b2_6dof.yaml"),
+                   {"perturbations.sensor.noise_sigma=0.1",
+                    "perturbations.lighting=[{light: all, start_s: 1, diffuse: [0.7, 0.8, 0.9]}]",
+                    "description=\"with: colons, and \\\"quotes\\\"\"", "servo.luminance.gain=3"});
   Scenario back = ParseScenario(ToYaml(s), "roundtrip.yaml");
   EXPECT_EQ(ToJson(back), ToJson(s)) << ToYaml(s);
 }

@@ -1,14 +1,15 @@
 // The pose convention of scenarios/README.md: desired pose parallel at Z*, initial pose
 // (R(dR) R*, t* + dT), and where the paper's initial poses put the target in the image.
+#include "scenario/scenario_poses.h"
+
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include <gtest/gtest.h>
-
 #include "core/pose.h"
 #include "scenario/scenario.h"
-#include "scenario/scenario_poses.h"
 #include "test_support.h"
 
 namespace pmvs {
@@ -55,11 +56,10 @@ TEST(ScenarioPosesTest, InitialComposesRotationBeforeDesired) {
 }
 
 TEST(ScenarioPosesTest, CameraWorldPosesSeeTheTarget) {
-  Scenario s = ParseScenario("", "x.yaml",
-                             {"target.pose.position_m=[0.2, -0.1, 0.05]",
-                              "target.pose.rotation_deg=[180, 0, 15]",
-                              "initial.translation_m=[0.1, 0.1, 0.7]",
-                              "initial.rotation_deg=[20, 20, 30]"});
+  Scenario s = ParseScenario(
+      "", "x.yaml",
+      {"target.pose.position_m=[0.2, -0.1, 0.05]", "target.pose.rotation_deg=[180, 0, 15]",
+       "initial.translation_m=[0.1, 0.1, 0.7]", "initial.rotation_deg=[20, 20, 30]"});
   Eigen::Isometry3d world_T_target = TargetWorldPose(s);
   EXPECT_TRUE(world_T_target.translation().isApprox(Eigen::Vector3d(0.2, -0.1, 0.05)));
   Eigen::Isometry3d a = DesiredCameraWorldPose(s).inverse() * world_T_target;
@@ -79,7 +79,7 @@ TEST(ScenarioPosesTest, PaperInitialPosesPutTheTargetInFront) {
     const double aspect = static_cast<double>(s.camera.width) / s.camera.height;
     const Eigen::Isometry3d T = InitialTargetPose(s);
     const double h = s.target.size_m / 2;  // the shipped textures are square
-    double need = 0;  // largest tan(half vertical field of view) a point needs
+    double need = 0;                       // largest tan(half vertical field of view) a point needs
     int inside = 0;
     for (double px : {-h, 0.0, h}) {
       for (double py : {-h, 0.0, h}) {
@@ -90,9 +90,10 @@ TEST(ScenarioPosesTest, PaperInitialPosesPutTheTargetInFront) {
         inside += t <= std::tan(Rad(s.camera.fovy_deg) / 2);
       }
     }
-    std::printf("%s: %d of 9 target points (corners, edge midpoints, centre) in view at fovy %.0f deg;"
-                " all in view needs fovy >= %.1f deg\n",
-                file, inside, s.camera.fovy_deg, 2 * std::atan(need) * 180 / M_PI);
+    std::printf(
+        "%s: %d of 9 target points (corners, edge midpoints, centre) in view at fovy %.0f deg;"
+        " all in view needs fovy >= %.1f deg\n",
+        file, inside, s.camera.fovy_deg, 2 * std::atan(need) * 180 / M_PI);
   }
 }
 
