@@ -16,11 +16,12 @@
 #include <algorithm>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/error.h"
 
-#if defined(__AVX512BW__)
+#if defined(__AVX512F__)
 #include <immintrin.h>
 #endif
 
@@ -122,8 +123,11 @@ void VerticalPassGeneric(const Pixel* first_row, Eigen::Index stride, int rows, 
 
 #if defined(__AVX512BW__)
 // 8-bit, AVX-512: two rows x 32 columns per step, int16 x int16 -> int32 multiply-add pairs.
-void VerticalPass8(const std::uint8_t* first_row, Eigen::Index stride, int rows, int w, int n,
-                   std::int32_t* A, std::vector<std::int32_t>& scratch) {
+// N is the order as a compile-time constant, so that the 2 (N + 1) accumulators live in registers.
+template <int N>
+void VerticalPass8N(const std::uint8_t* first_row, Eigen::Index stride, int rows, int w,
+                    std::int32_t* A, std::vector<std::int32_t>& scratch) {
+  constexpr int n = N;
   const int full = w / kChunk * kChunk;
   const int pairs = (rows + 1) / 2;
   // coef[j][l] = C(2j, l) in the low and C(2j+1, l) in the high 16 bits (0 past the last row).
@@ -137,7 +141,8 @@ void VerticalPass8(const std::uint8_t* first_row, Eigen::Index stride, int rows,
     }
   }
   for (int u0 = 0; u0 < full; u0 += kChunk) {
-    __m512i lo[13], hi[13];
+    __m512i lo[N + 1], hi[N + 1];
+#pragma GCC unroll 16
     for (int l = 0; l <= n; ++l) lo[l] = hi[l] = _mm512_setzero_si512();
     for (int j = 0; j < pairs; ++j) {
       const std::uint8_t* r0 = first_row + (2 * j) * stride + u0;
@@ -147,8 +152,9 @@ void VerticalPass8(const std::uint8_t* first_row, Eigen::Index stride, int rows,
       const __m512i b =
           _mm512_cvtepu8_epi16(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(r1)));
       const __m512i plo = _mm512_unpacklo_epi16(a, b), phi = _mm512_unpackhi_epi16(a, b);
-      const int lmax = std::min(n, 2 * j + 1);
-      for (int l = 0; l <= lmax; ++l) {
+      // C(i, l) = 0 for l > i: the coefficient is 0 there, the multiply-add harmless.
+#pragma GCC unroll 16
+      for (int l = 0; l <= n; ++l) {
         const __m512i c = _mm512_set1_epi32(coef[j][l]);
 #if defined(__AVX512VNNI__)
         lo[l] = _mm512_dpwssd_epi32(lo[l], plo, c);
@@ -159,6 +165,7 @@ void VerticalPass8(const std::uint8_t* first_row, Eigen::Index stride, int rows,
 #endif
       }
     }
+#pragma GCC unroll 16
     for (int l = 0; l <= n; ++l) {
       std::int32_t* dst = A + static_cast<std::size_t>(l) * w + u0;
       _mm512_storeu_si512(dst, lo[l]);
@@ -179,6 +186,22 @@ void VerticalPass8(const std::uint8_t* first_row, Eigen::Index stride, int rows,
       std::copy_n(scratch.data() + l * tw, tw, A + static_cast<std::size_t>(l) * w + full);
   }
 }
+
+template <int... Ns>
+void VerticalPass8Dispatch(std::integer_sequence<int, Ns...>, const std::uint8_t* first_row,
+                           Eigen::Index stride, int rows, int w, int n, std::int32_t* A,
+                           std::vector<std::int32_t>& scratch) {
+  using Fn = void (*)(const std::uint8_t*, Eigen::Index, int, int, std::int32_t*,
+                      std::vector<std::int32_t>&);
+  static constexpr Fn kFns[] = {&VerticalPass8N<Ns>...};
+  kFns[n](first_row, stride, rows, w, A, scratch);
+}
+
+void VerticalPass8(const std::uint8_t* first_row, Eigen::Index stride, int rows, int w, int n,
+                   std::int32_t* A, std::vector<std::int32_t>& scratch) {
+  VerticalPass8Dispatch(std::make_integer_sequence<int, 13>{}, first_row, stride, rows, w, n, A,
+                        scratch);
+}
 #else
 void VerticalPass8(const std::uint8_t* first_row, Eigen::Index stride, int rows, int w, int n,
                    std::int32_t* A, std::vector<std::int32_t>& scratch) {
@@ -194,6 +217,43 @@ void VerticalPass(const float* first_row, Eigen::Index stride, int rows, int w, 
                   std::vector<double>& scratch) {
   VerticalPassGeneric(first_row, stride, rows, w, n, A, scratch);
 }
+
+#if defined(__AVX512F__)
+inline __m512d Load8(const std::int32_t* a) {
+  return _mm512_cvtepi32_pd(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(a)));
+}
+inline __m512d Load8(const double* a) { return _mm512_loadu_pd(a); }
+
+// G[p] = sum_u X[p * w + u] a[u] for p < NP (compile-time, accumulators in registers).
+template <int NP, typename Acc>
+void HorizontalN(const Acc* a, const double* X, int w, double* G) {
+  const int w8 = w / 8 * 8;
+  __m512d acc[NP];
+#pragma GCC unroll 16
+  for (int p = 0; p < NP; ++p) acc[p] = _mm512_setzero_pd();
+  for (int u = 0; u < w8; u += 8) {
+    const __m512d av = Load8(a + u);
+#pragma GCC unroll 16
+    for (int p = 0; p < NP; ++p) acc[p] = _mm512_fmadd_pd(_mm512_loadu_pd(X + p * w + u), av, acc[p]);
+  }
+  for (int p = 0; p < NP; ++p) {
+    double g = _mm512_reduce_add_pd(acc[p]);
+    for (int u = w8; u < w; ++u) g += X[p * w + u] * static_cast<double>(a[u]);
+    G[p] = g;
+  }
+}
+template <typename Acc, int... Ns>
+void HorizontalDispatch(std::integer_sequence<int, Ns...>, int np, const Acc* a, const double* X,
+                        int w, double* G) {
+  using Fn = void (*)(const Acc*, const double*, int, double*);
+  static constexpr Fn kFns[] = {&HorizontalN<Ns + 1, Acc>...};
+  kFns[np - 1](a, X, w, G);
+}
+template <typename Acc>
+void Horizontal(int np, const Acc* a, const double* X, int w, double* G) {
+  HorizontalDispatch<Acc>(std::make_integer_sequence<int, 13>{}, np, a, X, w, G);
+}
+#endif
 
 template <typename Image, typename Acc>
 Moments ComputeTiled(const Image& image, const Intrinsics& k, const MomentOptions& opt) {
@@ -220,8 +280,13 @@ Moments ComputeTiled(const Image& image, const Intrinsics& k, const MomentOption
     const int lmax = std::min(n, rows - 1);
     for (int l = 0; l <= lmax; ++l) {
       const Acc* a = A.data() + static_cast<std::size_t>(l) * w;
+#if defined(__AVX512F__)
+      // All powers p <= n - l in one sweep over A_l: one conversion, n - l + 1 FMAs per 8 columns.
+      Horizontal(n - l + 1, a, X.data(), w, &G(0, l));
+#else
       for (int u = 0; u < w; ++u) Ad(u) = static_cast<double>(a[u]);
       for (int p = 0; p + l <= n; ++p) G(p, l) = X.row(p).dot(Ad);
+#endif
     }
     // Back to powers of y: U(q, l) = sum_{r=l..q} C(q,r) Y^(q-r) h^r S2(r,l) l!.
     const double Y = k.y(roi.v0 + t);
