@@ -57,7 +57,7 @@ target_include_directories(pmvs_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(pmvs_math PUBLIC Eigen3::Eigen)
 
 # Testbed and loop: rendering, robot, control laws, scenarios, io.
-pmvs_sources(PMVS_SIM_SRC render robot control scenario io loop)
+pmvs_sources(PMVS_SIM_SRC render robot control perturb scenario io loop report campaign)
 add_library(pmvs_sim STATIC ${PMVS_SIM_SRC})
 target_link_libraries(pmvs_sim PUBLIC pmvs_math mujoco::mujoco PkgConfig::OSMESA PkgConfig::EGL
   ${OpenCV_LIBS} yaml-cpp nlohmann_json::nlohmann_json spdlog::spdlog Threads::Threads)

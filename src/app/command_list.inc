@@ -1,3 +1,4 @@
 // The pmvs subcommands: one line each, PMVS_COMMAND(factory), defined in the named file.
 PMVS_COMMAND(AddMomentsCommand)  // cmd_moments.cc
 PMVS_COMMAND(AddRunCommand)      // cmd_run.cc
+PMVS_COMMAND(AddRenderCommand)   // cmd_render.cc

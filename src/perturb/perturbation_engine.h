@@ -1,0 +1,42 @@
+// The scheduled perturbations of a run (issue 5; scenario key `perturbations`, documented in
+// scenarios/README.md). The run loop calls these hooks and nothing else, so every mechanism lives
+// under src/perturb/:
+//   world side (what the camera really sees): lighting, material, occluders, static occlusion;
+//   sensor side (what the image becomes): noise, quantisation, blur, vignetting, latency;
+//   controller side (what the law believes): calibration errors.
+#pragma once
+#include <memory>
+
+#include <mujoco/mujoco.h>
+
+#include "core/image.h"
+#include "core/intrinsics.h"
+#include "core/pose.h"
+#include "scenario/scenario.h"
+
+namespace pmvs {
+
+class PerturbationEngine {
+ public:
+  virtual ~PerturbationEngine() = default;
+  // Before the desired image is rendered: the teach lighting (and no occlusion).
+  virtual void ApplyTeach(mjModel* m, mjData* d) = 0;
+  // Before each frame of the run is rendered, at simulated time t: lights, occluders, material.
+  virtual void ApplyWorld(mjModel* m, mjData* d, double t) = 0;
+  // The rendered gray image (0..255) becomes what the sensor delivers at this frame (noise, blur,
+  // vignetting, quantisation, latency). Deterministic for a given seed.
+  virtual GrayImage ProcessImage(const GrayImage& rendered, int iteration) = 0;
+  // The intrinsics the controller uses (calibration errors), from the true ones.
+  virtual Intrinsics ControllerIntrinsics(const Intrinsics& truth) const = 0;
+  // The Z* the controller uses (calibration error on Z*).
+  virtual double ControllerZstar(double truth) const = 0;
+  // A hand-eye rotation error: the law's twist is expressed in the frame the controller believes
+  // is the camera's; this returns it in the true camera frame.
+  virtual Vector6d ControllerTwistToCamera(const Vector6d& v_believed) const = 0;
+};
+
+// Builds the engine for a scenario's perturbations. Throws InputError naming the key when a
+// perturbation refers to something the model does not have (e.g. an unknown light).
+std::unique_ptr<PerturbationEngine> MakePerturbationEngine(const Scenario& s, mjModel* m);
+
+}  // namespace pmvs
