@@ -14,6 +14,7 @@
 #include "moments/moments.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -238,7 +239,7 @@ void HorizontalN(const Acc* a, const double* X, int w, double* G) {
   }
   for (int p = 0; p < NP; ++p) {
     double g = _mm512_reduce_add_pd(acc[p]);
-    for (int u = w8; u < w; ++u) g += X[p * w + u] * static_cast<double>(a[u]);
+    for (int u = w8; u < w; ++u) g = std::fma(X[p * w + u], static_cast<double>(a[u]), g);
     G[p] = g;
   }
 }
