@@ -58,8 +58,15 @@ target_link_libraries(pmvs_math PUBLIC Eigen3::Eigen)
 
 # Testbed and loop: rendering, robot, control laws, scenarios, io.
 pmvs_sources(PMVS_SIM_SRC render robot control perturb scenario io loop report campaign)
+# The built-in default scenario is scenarios/paper_sim_6dof.yaml itself.
+set(_default_yaml ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/paper_sim_6dof.yaml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_default_yaml})
+file(READ ${_default_yaml} PMVS_DEFAULT_SCENARIO)
+configure_file(src/scenario/scenario_defaults.cc.in ${CMAKE_CURRENT_BINARY_DIR}/scenario_defaults.cc @ONLY)
+list(APPEND PMVS_SIM_SRC ${CMAKE_CURRENT_BINARY_DIR}/scenario_defaults.cc)
 add_library(pmvs_sim STATIC ${PMVS_SIM_SRC})
-target_link_libraries(pmvs_sim PUBLIC pmvs_math mujoco::mujoco PkgConfig::OSMESA PkgConfig::EGL
+target_include_directories(pmvs_sim PRIVATE ${EGL_INCLUDE_DIRS})
+target_link_libraries(pmvs_sim PUBLIC pmvs_math mujoco::mujoco PkgConfig::OSMESA ${CMAKE_DL_LIBS}
   ${OpenCV_LIBS} yaml-cpp nlohmann_json::nlohmann_json spdlog::spdlog Threads::Threads)
 target_compile_definitions(pmvs_sim PUBLIC PMVS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 

@@ -24,19 +24,19 @@
   </default>
 
   <worldbody>
-    <!-- Static portal: four posts and two rails at 2.5 m, the X carriage runs on the rails. -->
-    <geom class="frame" name="post_a" pos=" 1.3  1.3 1.25" size="0.05 0.05 1.25"/>
-    <geom class="frame" name="post_b" pos="-1.3  1.3 1.25" size="0.05 0.05 1.25"/>
-    <geom class="frame" name="post_c" pos=" 1.3 -1.3 1.25" size="0.05 0.05 1.25"/>
-    <geom class="frame" name="post_d" pos="-1.3 -1.3 1.25" size="0.05 0.05 1.25"/>
-    <geom class="frame" name="rail_l" pos="0  1.3 2.55" size="1.35 0.05 0.05"/>
-    <geom class="frame" name="rail_r" pos="0 -1.3 2.55" size="1.35 0.05 0.05"/>
+    <!-- Static portal: four posts (5 m apart, outside any camera view of the shipped scenarios) and two rails at 2.5 m, the X carriage runs on the rails. -->
+    <geom class="frame" name="post_a" pos=" 2.5  2.5 1.25" size="0.05 0.05 1.25"/>
+    <geom class="frame" name="post_b" pos="-2.5  2.5 1.25" size="0.05 0.05 1.25"/>
+    <geom class="frame" name="post_c" pos=" 2.5 -2.5 1.25" size="0.05 0.05 1.25"/>
+    <geom class="frame" name="post_d" pos="-2.5 -2.5 1.25" size="0.05 0.05 1.25"/>
+    <geom class="frame" name="rail_l" pos="0  2.5 2.55" size="2.55 0.05 0.05"/>
+    <geom class="frame" name="rail_r" pos="0 -2.5 2.55" size="2.55 0.05 0.05"/>
 
     <body name="x_carriage" pos="0 0 2.4">
-      <joint name="x" type="slide" axis="1 0 0" range="-1.0 1.0" armature="5"/>
-      <geom class="frame" name="x_beam" pos="0 0 0.15" size="0.08 1.3 0.06" mass="30"/>
+      <joint name="x" type="slide" axis="1 0 0" range="-1.6 1.6" armature="5"/>
+      <geom class="frame" name="x_beam" pos="0 0 0.15" size="0.08 2.5 0.06" mass="30"/>
       <body name="y_carriage" pos="0 0 0">
-        <joint name="y" type="slide" axis="0 1 0" range="-1.0 1.0" armature="5"/>
+        <joint name="y" type="slide" axis="0 1 0" range="-1.6 1.6" armature="5"/>
         <geom class="frame" name="y_slider" pos="0 0 0.02" size="0.12 0.12 0.06" mass="20"/>
         <body name="z_column" pos="0 0 -0.6">
           <!-- Wrist centre height = 1.8 + z; optical centre 0.1 m lower: 0.25..2.0 m. -->

@@ -24,7 +24,7 @@ servo:
   dof: [vx, vy, vz, wz]
   gain: 0.2
   interaction: desired
-  max_iterations: 1500
+  max_iterations: 3000  # lambda = 0.2 is slow: |e| falls by e^-0.2 per simulated second
   tolerance: 1.0e-6
 # In B1 the lighting of the desired image differs from the run's, and part of the texture is
 # occluded at the start. Both come with issue 5 (teach_lighting and static_occlusion); until then

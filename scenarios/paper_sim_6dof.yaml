@@ -6,7 +6,10 @@
 name: paper_sim_6dof
 description: "Bakthavatchalam et al. ICRA 2013, simulation: 6 DOF, dT = [10, 10, 70] cm, dR = [20, 20, 30] deg"
 scene: models/scene_plane.xml
-texture: textures/graffiti.png
+# natural.png, not graffiti.png: with the generated graffiti texture the 6-DOF law diverges from
+# this displacement (and from half of it); its sx, sy are too non-linear over the way. README,
+# "The paper's experiments".
+texture: textures/natural.png
 camera:
   width: 640
   height: 480
