@@ -28,6 +28,44 @@ def _fit_height(img, h):
     return img[r][:, c]
 
 
+class _TextRenderer:
+    """White monospace text on a translucent black box, as a small RGBA array (rendering only
+    the box per frame keeps the video fast)."""
+
+    def __init__(self, fontsize):
+        self.fig = plt.figure(figsize=(1, 1), dpi=100)
+        self.fig.patch.set_alpha(0)
+        self.txt = self.fig.text(0, 0, "", color="white", fontsize=fontsize, family="monospace",
+                                 va="bottom", ha="left",
+                                 bbox=dict(boxstyle="square,pad=0.3", fc="black", ec="none",
+                                           alpha=0.6))
+
+    def render(self, text):
+        self.txt.set_text(text)
+        r = self.fig.canvas.get_renderer()
+        bb = self.txt.get_window_extent(r)  # the text alone; the box adds pad = 0.3 em
+        pad = 0.3 * self.txt.get_fontsize() * self.fig.dpi / 72
+        wpx, hpx = int(np.ceil(bb.width + 2 * pad)) + 2, int(np.ceil(bb.height + 2 * pad)) + 2
+        self.fig.set_size_inches(wpx / 100, hpx / 100)
+        self.txt.set_position(((pad + 1) / wpx, (pad + 1) / hpx))
+        self.fig.canvas.draw()
+        return np.asarray(self.fig.canvas.buffer_rgba()).copy()
+
+    def close(self):
+        plt.close(self.fig)
+
+
+def _blend(canvas, rgba, x, y):
+    h = min(rgba.shape[0], canvas.shape[0] - y)
+    w = min(rgba.shape[1], canvas.shape[1] - x)
+    if h <= 0 or w <= 0:
+        return
+    src = rgba[:h, :w].astype(np.float32)
+    alpha = src[..., 3:4] / 255.0
+    dst = canvas[y: y + h, x: x + w].astype(np.float32)
+    canvas[y: y + h, x: x + w] = (dst * (1 - alpha) + src[..., :3] * alpha + 0.5).astype(np.uint8)
+
+
 def write_video(run, out_path, fps=15, max_frames=300, ffmpeg=None):
     """Writes out_path; returns it, or None when there are no overview frames or no ffmpeg."""
     ffmpeg = ffmpeg or shutil.which("ffmpeg")
@@ -42,30 +80,23 @@ def write_video(run, out_path, fps=15, max_frames=300, ffmpeg=None):
     if run.has("iteration", "error_norm"):
         err = dict(zip(run.log["iteration"].astype(int), run.log["error_norm"]))
 
-    first = _rgb(views[0][1])
-    h = first.shape[0] + first.shape[0] % 2
-    w = _fit_height(_rgb(cams[views[0][0]]), h).shape[1] + _fit_height(first, h).shape[1]
+    a0 = _fit_height(_rgb(cams[views[0][0]]), _rgb(views[0][1]).shape[0])
+    h = a0.shape[0] + a0.shape[0] % 2
+    cam_w = a0.shape[1]
+    w = cam_w + _fit_height(_rgb(views[0][1]), h).shape[1]
     w += w % 2
-    dpi = 100
-    fig = plt.figure(figsize=(w / dpi, h / dpi), dpi=dpi)
-    ax = fig.add_axes([0, 0, 1, 1])
-    ax.set_axis_off()
-    canvas = np.zeros((h, w, 3), np.uint8)
-    im = ax.imshow(canvas, interpolation="nearest", aspect="auto")
-    box = dict(boxstyle="round,pad=0.3", fc="black", ec="none", alpha=0.6)
     fs = max(8, h // 32)
-    txt = ax.text(0.01, 0.98, "", transform=ax.transAxes, va="top", ha="left", color="white",
-                  fontsize=fs, family="monospace", bbox=box)
-    cam_w = _fit_height(_rgb(cams[views[0][0]]), h).shape[1]
-    ax.text(0.01, 0.02, "camera", transform=ax.transAxes, color="white", fontsize=fs, bbox=box)
-    ax.text(cam_w / w + 0.01, 0.02, "overview", transform=ax.transAxes, color="white",
-            fontsize=fs, bbox=box)
+    label = _TextRenderer(fs)
+    overlay = label.render("iteration 00000\n|e| = 0.000e+00")
+    cam_label, view_label = label.render("camera"), label.render("overview")
 
     cmd = [ffmpeg, "-hide_banner", "-loglevel", "error", "-y", "-f", "rawvideo",
-           "-pix_fmt", "rgba", "-s", f"{w}x{h}", "-r", str(fps), "-i", "-",
+           "-pix_fmt", "rgb24", "-s", f"{w}x{h}", "-r", str(fps), "-i", "-",
            "-c:v", "libx264", "-preset", "veryfast", "-crf", "23", "-pix_fmt", "yuv420p",
            "-movflags", "+faststart", out_path]
     proc = subprocess.Popen(cmd, stdin=subprocess.PIPE)
+    canvas = np.zeros((h, w, 3), np.uint8)
+    m = max(4, h // 80)  # margin, px
     try:
         for it, vpath in views:
             a = _fit_height(_rgb(cams[it]), h)
@@ -74,16 +105,16 @@ def write_video(run, out_path, fps=15, max_frames=300, ffmpeg=None):
             canvas[: a.shape[0], : a.shape[1]] = a
             bw = min(b.shape[1], w - a.shape[1])
             canvas[: b.shape[0], a.shape[1]: a.shape[1] + bw] = b[:, :bw]
-            im.set_data(canvas)
             e = err.get(it, float("nan"))
-            txt.set_text(f"iteration {it:5d}\n|e| = {e:.3e}")
-            fig.canvas.draw()
-            buf = np.asarray(fig.canvas.buffer_rgba())
-            proc.stdin.write(buf[:h, :w].tobytes())
+            overlay = label.render(f"iteration {it:5d}\n|e| = {e:.3e}")
+            _blend(canvas, overlay, m, m)
+            _blend(canvas, cam_label, m, h - cam_label.shape[0] - m)
+            _blend(canvas, view_label, cam_w + m, h - view_label.shape[0] - m)
+            proc.stdin.write(canvas.tobytes())
     finally:
         proc.stdin.close()
         rc = proc.wait()
-        plt.close(fig)
+        label.close()
     if rc != 0:
         raise RuntimeError(f"ffmpeg failed ({rc}): {' '.join(cmd)}")
     return out_path
