@@ -1,0 +1,50 @@
+// pmvs campaign CAMPAIGN.yaml --out DIR [--jobs N] [--shard i/N] [--resume] [--set key=value]:
+// many servo runs from sampled initial poses (scenarios/campaigns/README.md, docs/campaigns.md).
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "app/command.h"
+#include "campaign/campaign_config.h"
+#include "campaign/campaign_plan.h"
+#include "campaign/campaign_runner.h"
+
+namespace pmvs::app {
+namespace {
+
+struct CampaignArgs {
+  std::string file, out, shard = "0/1";
+  std::vector<std::string> sets;
+  int jobs = 0;
+  bool resume = false, no_plot = false, quiet = false;
+};
+
+int Campaign(const CampaignArgs& a) {
+  campaign::CampaignOptions opt;
+  opt.shard = campaign::ParseShard(a.shard);  // before anything else: a bad shard is exit 2
+  const campaign::CampaignConfig c = campaign::LoadCampaign(a.file, a.sets);
+  opt.out_dir = a.out;
+  opt.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  opt.resume = a.resume;
+  opt.plot = !a.no_plot;
+  opt.progress = !a.quiet;
+  return campaign::RunCampaign(c, opt);
+}
+
+}  // namespace
+
+CommandAction AddCampaignCommand(CLI::App& app) {
+  auto a = std::make_shared<CampaignArgs>();
+  CLI::App* c = app.add_subcommand("campaign", "Run a campaign: many servo runs from sampled poses");
+  c->add_option("campaign", a->file, "campaign YAML (scenarios/campaigns/README.md)")->required();
+  c->add_option("--out", a->out, "output folder: results.csv, summary.json, plots, runs/")->required();
+  c->add_option("--jobs,-j", a->jobs, "worker processes (default: the number of CPUs)");
+  c->add_option("--shard", a->shard, "run only the runs with run_id % N == i (default 0/1)");
+  c->add_flag("--resume", a->resume, "continue the campaign in --out, skipping finished runs");
+  c->add_option("--set", a->sets, "override a campaign key: key.path=value (repeatable)");
+  c->add_flag("--no-plot", a->no_plot, "do not write the plots (scripts/campaign_plot.py)");
+  c->add_flag("--quiet", a->quiet, "no progress output");
+  return [a] { return Campaign(*a); };
+}
+
+}  // namespace pmvs::app

@@ -1,0 +1,64 @@
+// A campaign: many servo runs of one base scenario from sampled initial poses, for several laws and
+// variants (scenarios/campaigns/README.md documents every key). The parser is strict like the
+// scenario's: an unknown key, a wrong type or a value out of range is an InputError of one line
+// naming the file (or the --set) and the key path.
+#pragma once
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace pmvs::campaign {
+
+struct SamplerConfig {
+  std::string kind = "random";  // "random" or "grid"
+  int shells = 5;
+  int per_shell = 10;
+  std::uint64_t seed = 1;
+  double translation_min_m = 0.0, translation_max_m = 0.2;  // |dT| over all shells
+  double rotation_min_deg = 0.0, rotation_max_deg = 30.0;   // |dR| over all shells
+};
+
+struct Variant {
+  std::string name = "nominal";
+  std::vector<std::string> set;  // scenario --set overrides; "{seed}" becomes the run's seed
+};
+
+struct SuccessCriterion {
+  double translation_mm = 1.0;  // final |t error| strictly below
+  double rotation_deg = 0.1;    // final |r error| strictly below
+  std::vector<std::string> statuses = {"converged"};
+  std::string Text() const;
+};
+
+struct CampaignConfig {
+  std::string name;
+  std::string description;
+  std::string source;  // the campaign file
+  std::string base;       // the base scenario as written in the file
+  std::string base_path;  // ... resolved: absolute, known to exist
+  SamplerConfig sampler;
+  std::vector<std::string> laws = {"moments"};
+  std::vector<Variant> variants = {Variant{}};
+  std::vector<std::string> set;  // scenario overrides for every run
+  SuccessCriterion success;
+  std::optional<int> max_iterations;  // servo.max_iterations of every run
+  bool keep_logs = false;             // keep each run's log.csv (summary.json is always kept)
+  std::vector<std::string> sets;      // the campaign --set overrides applied (provenance only)
+
+  int TotalRuns() const {
+    return sampler.shells * sampler.per_shell * static_cast<int>(laws.size() * variants.size());
+  }
+};
+
+// Parses a campaign file; `sets` ("key.path=value") edit the campaign tree before validation.
+CampaignConfig LoadCampaign(const std::string& path, const std::vector<std::string>& sets = {});
+CampaignConfig ParseCampaign(const std::string& yaml_text, const std::string& source_name,
+                             const std::vector<std::string>& sets = {});
+
+// What identifies the campaign's runs (everything but provenance): resume and merge compare it.
+nlohmann::json ToJson(const CampaignConfig& c);
+CampaignConfig FromJson(const nlohmann::json& j);
+
+}  // namespace pmvs::campaign
