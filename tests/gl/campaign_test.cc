@@ -1,0 +1,178 @@
+// pmvs campaign end to end: 3 shards under GNU parallel merged with campaign-merge equal the
+// single-process campaign row for row (wall time aside); --resume after a torn, partial
+// results.csv completes it without duplicates; a bad shard or an unknown law is exit code 2 with
+// one line, before any run.
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "test_support.h"
+
+namespace pmvs {
+namespace {
+
+namespace fs = std::filesystem;
+
+int Sh(const std::string& cmd) {
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// results.csv lines without the last cell (wall_s).
+std::vector<std::string> Rows(const std::string& dir) {
+  std::vector<std::string> out;
+  std::istringstream in(Slurp(dir + "/results.csv"));
+  for (std::string line; std::getline(in, line);) out.push_back(line.substr(0, line.rfind(',')));
+  return out;
+}
+
+std::string SmallCampaign(const std::string& dir, const std::string& laws = "[moments]") {
+  const std::string path = dir + "/small.yaml";
+  std::ofstream(path) << "name: small\n"
+                         "base: scenarios/paper_sim_6dof.yaml\n"
+                         "set: [texture=textures/natural.png, camera.width=320, camera.height=240]\n"
+                         "sampler: {kind: random, shells: 3, per_shell: 2, seed: 7,\n"
+                         "          translation_m: [0.005, 0.03], rotation_deg: [1, 5]}\n"
+                         "laws: " + laws + "\n"
+                         "max_iterations: 40\n"
+                         "success: {translation_mm: 1.0, rotation_deg: 0.1}\n";
+  return path;
+}
+
+const std::string kPmvs = test::PmvsBinary();
+
+class Campaign : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new std::string(test::ScratchDir("campaign"));
+    yaml_ = new std::string(SmallCampaign(*dir_));
+    single_rc_ = Sh(kPmvs + " campaign " + *yaml_ + " --out " + *dir_ + "/single --jobs 2 --quiet > " +
+                    *dir_ + "/single.txt 2>&1");
+  }
+  static std::string* dir_;
+  static std::string* yaml_;
+  static int single_rc_;
+};
+std::string* Campaign::dir_ = nullptr;
+std::string* Campaign::yaml_ = nullptr;
+int Campaign::single_rc_ = -1;
+
+TEST_F(Campaign, SingleProcess_SixRows_SummaryAndPlot) {
+  ASSERT_EQ(single_rc_, 0) << Slurp(*dir_ + "/single.txt");
+  const auto rows = Rows(*dir_ + "/single");
+  ASSERT_EQ(rows.size(), 7u);  // header + 6
+  EXPECT_EQ(rows[0].rfind("run_id,seed,shell", 0), 0u);
+  std::set<std::string> statuses;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i].rfind(std::to_string(i - 1) + ",", 0), 0u) << "sorted by run_id: " << rows[i];
+  }
+  const std::string summary = Slurp(*dir_ + "/single/summary.json");
+  EXPECT_NE(summary.find("\"wilson95\""), std::string::npos);
+  EXPECT_NE(summary.find("\"success_criterion\""), std::string::npos);
+  EXPECT_NE(summary.find("\"complete\": true"), std::string::npos);
+  EXPECT_TRUE(fs::exists(*dir_ + "/single/success_vs_displacement.png"))
+      << Slurp(*dir_ + "/single.txt");
+}
+
+TEST_F(Campaign, ThreeShardsUnderParallel_MergeEqualsSingleProcess) {
+  ASSERT_EQ(single_rc_, 0);
+  if (Sh("command -v parallel > /dev/null") != 0) GTEST_SKIP() << "GNU parallel is not installed";
+  const std::string d = *dir_;
+  ASSERT_EQ(Sh("parallel --will-cite -j 3 " + kPmvs + " campaign " + *yaml_ + " --out " + d +
+               "/shard{} --shard {}/3 --jobs 1 --quiet --no-plot ::: 0 1 2 > " + d +
+               "/shards.txt 2>&1"),
+            0)
+      << Slurp(d + "/shards.txt");
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(Rows(d + "/shard" + std::to_string(i)).size(), 3u);
+  ASSERT_EQ(Sh(kPmvs + " campaign-merge " + d + "/shard0 " + d + "/shard1 " + d + "/shard2 --out " +
+               d + "/merged --no-plot > " + d + "/merge.txt 2>&1"),
+            0)
+      << Slurp(d + "/merge.txt");
+  EXPECT_EQ(Rows(d + "/merged"), Rows(d + "/single"));
+  EXPECT_NE(Slurp(d + "/merged/summary.json").find("\"complete\": true"), std::string::npos);
+}
+
+TEST_F(Campaign, ResumeAfterTornPartialResults_NoDuplicates) {
+  ASSERT_EQ(single_rc_, 0);
+  const std::string d = *dir_ + "/resumed";
+  fs::create_directories(d);
+  fs::copy_file(*dir_ + "/single/campaign.json", d + "/campaign.json");
+  // Rows 0 and 3 finished, then a torn row: what a crash mid-append would leave.
+  const auto lines = [&] {
+    std::vector<std::string> v;
+    std::istringstream in(Slurp(*dir_ + "/single/results.csv"));
+    for (std::string l; std::getline(in, l);) v.push_back(l);
+    return v;
+  }();
+  std::ofstream(d + "/results.csv") << lines[0] << "\n" << lines[1] << "\n" << lines[4] << "\n"
+                                    << lines[2].substr(0, 20);
+  // Without --resume a used folder is refused.
+  EXPECT_EQ(Sh(kPmvs + " campaign " + *yaml_ + " --out " + d + " --quiet > /dev/null 2>&1"), 2);
+  ASSERT_EQ(Sh(kPmvs + " campaign " + *yaml_ + " --out " + d + " --resume --jobs 2 --no-plot > " +
+               *dir_ + "/resume.txt 2>&1"),
+            0)
+      << Slurp(*dir_ + "/resume.txt");
+  EXPECT_NE(Slurp(*dir_ + "/resume.txt").find("6 runs, 2 done, 4 to run"), std::string::npos)
+      << Slurp(*dir_ + "/resume.txt");
+  EXPECT_EQ(Rows(d), Rows(*dir_ + "/single"));
+  // Resuming a finished campaign runs nothing and changes nothing.
+  ASSERT_EQ(Sh(kPmvs + " campaign " + *yaml_ + " --out " + d + " --resume --no-plot > " + *dir_ +
+               "/resume2.txt 2>&1"),
+            0);
+  EXPECT_NE(Slurp(*dir_ + "/resume2.txt").find("6 done, 0 to run"), std::string::npos);
+  EXPECT_EQ(Rows(d), Rows(*dir_ + "/single"));
+}
+
+TEST(CampaignErrors, ShardOutOfRange_ExitTwo_OneLine) {
+  const std::string d = test::ScratchDir("campaign_err");
+  const std::string yaml = SmallCampaign(d);
+  EXPECT_EQ(Sh(kPmvs + " campaign " + yaml + " --out " + d + "/out --shard 3/3 > " + d +
+               "/err.txt 2>&1"),
+            2);
+  const std::string err = Slurp(d + "/err.txt");
+  EXPECT_NE(err.find("--shard 3/3"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_FALSE(fs::exists(d + "/out"));
+}
+
+TEST(CampaignErrors, UnknownLaw_ExitTwo_BeforeAnyRun) {
+  const std::string d = test::ScratchDir("campaign_law");
+  const std::string yaml = SmallCampaign(d, "[moments, no_such_law]");
+  EXPECT_EQ(Sh(kPmvs + " campaign " + yaml + " --out " + d + "/out > " + d + "/err.txt 2>&1"), 2);
+  const std::string err = Slurp(d + "/err.txt");
+  EXPECT_NE(err.find("laws[1]: unknown law \"no_such_law\""), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_FALSE(fs::exists(d + "/out"));
+}
+
+TEST(CampaignErrors, UnknownKey_NamesFileAndPath) {
+  const std::string d = test::ScratchDir("campaign_key");
+  const std::string yaml = SmallCampaign(d);
+  EXPECT_EQ(Sh(kPmvs + " campaign " + yaml + " --out " + d + "/out --set sampler.shels=3 > " + d +
+               "/err.txt 2>&1"),
+            2);
+  EXPECT_NE(Slurp(d + "/err.txt").find("sampler.shels"), std::string::npos) << Slurp(d + "/err.txt");
+  EXPECT_EQ(Sh(kPmvs + " campaign " + yaml + " --out " + d + "/out --set sampler.per_shell=0 > " +
+               d + "/err2.txt 2>&1"),
+            2);
+  EXPECT_NE(Slurp(d + "/err2.txt").find("sampler.per_shell"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace pmvs
