@@ -44,6 +44,24 @@
       <geom name="target" type="mesh" mesh="target_mesh" material="target_mat"
             contype="0" conaffinity="0" mass="0"/>
     </body>
+    <!-- Occluder slots for perturbations.occluders (src/perturb/occluders.cc): mocap bodies far
+         out of view; a run gives a used slot its shape, size, colour and path. -->
+    <body name="occluder0" mocap="true" pos="0 0 -1000">
+      <geom name="occluder0" type="box" size="0.05 0.05 0.05" rgba="0.5 0.5 0.5 1" contype="0"
+            conaffinity="0" mass="0"/>
+    </body>
+    <body name="occluder1" mocap="true" pos="0 0 -1000">
+      <geom name="occluder1" type="box" size="0.05 0.05 0.05" rgba="0.5 0.5 0.5 1" contype="0"
+            conaffinity="0" mass="0"/>
+    </body>
+    <body name="occluder2" mocap="true" pos="0 0 -1000">
+      <geom name="occluder2" type="box" size="0.05 0.05 0.05" rgba="0.5 0.5 0.5 1" contype="0"
+            conaffinity="0" mass="0"/>
+    </body>
+    <body name="occluder3" mocap="true" pos="0 0 -1000">
+      <geom name="occluder3" type="box" size="0.05 0.05 0.05" rgba="0.5 0.5 0.5 1" contype="0"
+            conaffinity="0" mass="0"/>
+    </body>
     <camera name="overview" pos="3.4 -3.4 2.8" xyaxes="0.7071 0.7071 0 -0.2357 0.2357 0.9428" fovy="50"/>
   </worldbody>
 </mujoco>

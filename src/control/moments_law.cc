@@ -1,7 +1,9 @@
 // The paper's law: photometric-moment features s = (xn, yn, an, sx, sy, alpha) (eq. 30, or any
 // subset), v = -lambda pinv(L) (s - s*) (eq. 35). L is taken at the desired pose by default (the
 // paper's L_s*), at the current pose (with the simulator's true plane), or as their mean.
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "control/servo_law.h"
 #include "control/twist_solver.h"
@@ -11,6 +13,21 @@
 
 namespace pmvs {
 namespace {
+
+// servo.intensity_compensation: the 90th percentile of the pixels brighter than the background
+// (> 8 gray levels), a robust measure of the target's brightness; 0 when there are none.
+double TargetPercentile90(const GrayImage& I) {
+  std::vector<float> v;
+  v.reserve(I.size());
+  const float* p = I.data();
+  for (Eigen::Index i = 0; i < I.size(); ++i) {
+    if (p[i] > 8.0f) v.push_back(p[i]);
+  }
+  if (v.empty()) return 0;
+  auto nth = v.begin() + static_cast<std::ptrdiff_t>(0.9 * (v.size() - 1));
+  std::nth_element(v.begin(), nth, v.end());
+  return *nth;
+}
 
 class MomentsLaw : public ServoLaw {
  public:
@@ -25,6 +42,7 @@ class MomentsLaw : public ServoLaw {
   void Teach(const GrayImage& desired, const Intrinsics& k, const Plane& plane) override {
     zstar_ = 1 / plane.C;  // the desired plane is parallel: C = 1/Z*
     const Moments m = ComputeMoments(desired, k, MomentOpts());
+    if (config_.intensity_compensation) p90_star_ = TargetPercentile90(desired);
     if (!(m(0, 0) > 0)) throw MathError("the desired image has no intensity (m00 = 0)");
     area_star_ = m(0, 0);
     s_star_ = StackFeatures(config_.features, MakeFeatureInput(m, plane, zstar_, area_star_));
@@ -32,7 +50,17 @@ class MomentsLaw : public ServoLaw {
 
   ServoCommand Step(const ServoFrame& f) override {
     ServoCommand out;
-    const Moments m = ComputeMoments(*f.image, f.k, MomentOpts());
+    // Optional global-gain compensation: scale the image so its target brightness matches I*'s.
+    GrayImage scaled;
+    const GrayImage* image = f.image;
+    if (config_.intensity_compensation) {
+      const double p90 = TargetPercentile90(*f.image);
+      if (p90 > 0 && p90_star_ > 0) {
+        scaled = *f.image * static_cast<float>(p90_star_ / p90);
+        image = &scaled;
+      }
+    }
+    const Moments m = ComputeMoments(*image, f.k, MomentOpts());
     out.m00 = m(0, 0);
     out.s_star = s_star_.s;
     if (!(m(0, 0) >= config_.lost_m00_fraction * area_star_)) {
@@ -80,7 +108,7 @@ class MomentsLaw : public ServoLaw {
 
   ServoConfig config_;
   std::array<bool, 6> mask_;
-  double zstar_ = 1, area_star_ = 0;
+  double zstar_ = 1, area_star_ = 0, p90_star_ = 0;
   FeatureVector s_star_;
 };
 

@@ -19,6 +19,7 @@
 #include "loop/interrupt.h"
 #include "loop/run_log.h"
 #include "loop/servo_world.h"
+#include "perturb/perturbation_engine.h"
 #include "scenario/scenario_poses.h"
 
 namespace pmvs {
@@ -63,13 +64,21 @@ RunResult RunServo(const Scenario& sc, const RunOptions& opt) {
 
   std::unique_ptr<ServoLaw> law = MakeServoLaw(sc.servo);
   std::unique_ptr<ServoWorld> world = CreateServoWorld(sc);
+  // Perturbations (issue 5, src/perturb): world, sensor and controller side.
+  std::unique_ptr<PerturbationEngine> perturb = MakePerturbationEngine(sc, world->m());
+  perturb->set_texture_uploader([&world](int id) { world->renderer->UploadTexture(id); });
+  const Intrinsics k_ctl = perturb->ControllerIntrinsics(world->k);
   const Eigen::Isometry3d w_T_des = world->world_T_target * DesiredTargetPose(sc).inverse();
   const Eigen::Isometry3d w_T_init = world->world_T_target * InitialTargetPose(sc).inverse();
 
   // Teach: render the desired view, as a robot is taught by showing.
   world->PlaceCamera(w_T_des);
+  perturb->ApplyTeach(world->m(), world->d());
   const GrayImage desired = world->RenderGray();
-  law->Teach(desired, world->k, PlaneFromPose(world->TargetInCamera()));
+  Plane plane_des = PlaneFromPose(world->TargetInCamera());
+  const double zscale = perturb->ControllerZstar(1.0 / plane_des.C) * plane_des.C;
+  plane_des.A /= zscale, plane_des.B /= zscale, plane_des.C /= zscale;
+  law->Teach(desired, k_ctl, plane_des);
   world->PlaceCamera(w_T_init);
   if (opt.write_frames) WritePng(dir + "/desired.png", desired);
 
@@ -95,11 +104,12 @@ RunResult RunServo(const Scenario& sc, const RunOptions& opt) {
   const bool tty = opt.progress && isatty(STDERR_FILENO);
   for (it = 0; it < sc.servo.max_iterations; ++it) {
     const auto t0 = Clock::now();
-    img = world->RenderGray();
+    perturb->ApplyWorld(m, d, d->time);
+    img = perturb->ProcessImage(world->RenderGray(), it);
     const auto t1 = Clock::now();
     ServoFrame f;
     f.image = &img;
-    f.k = world->k;
+    f.k = k_ctl;
     f.iteration = it;
     f.t = d->time;
     f.true_plane = PlaneFromPose(world->TargetInCamera());
@@ -159,7 +169,7 @@ RunResult RunServo(const Scenario& sc, const RunOptions& opt) {
     log.Write(rec);
     if (stop) break;
 
-    ctl.v_c = cmd.v;
+    ctl.v_c = perturb->HoldCommand(perturb->ControllerTwistToCamera(cmd.v), it);
     for (int k = 0; k < substeps; ++k) mj_step(m, d);
     const auto t3 = Clock::now();
     t_render.push_back(Ms(t0, t1));

@@ -5,6 +5,7 @@
 //   sensor side (what the image becomes): noise, quantisation, blur, vignetting, latency;
 //   controller side (what the law believes): calibration errors.
 #pragma once
+#include <functional>
 #include <memory>
 
 #include <mujoco/mujoco.h>
@@ -33,10 +34,25 @@ class PerturbationEngine {
   // A hand-eye rotation error: the law's twist is expressed in the frame the controller believes
   // is the camera's; this returns it in the true camera frame.
   virtual Vector6d ControllerTwistToCamera(const Vector6d& v_believed) const = 0;
+  // perturbations.robot.control_rate_hz: the twist that reaches the joints at this frame, updated
+  // every CommandHoldFrames frames and held in between (the law still runs every frame).
+  virtual Vector6d HoldCommand(const Vector6d& v_camera, int iteration) = 0;
+  // Static occlusion edits the texture in mjModel; the renderer must re-upload it to its GL
+  // context (Renderer::UploadTexture). Set by the loop; unset, texture edits are not shown.
+  void set_texture_uploader(std::function<void(int texid)> f) { upload_ = std::move(f); }
+
+ protected:
+  std::function<void(int)> upload_;
 };
 
+// Frames per command update: max(1, round(camera.rate_hz / perturbations.robot.control_rate_hz)),
+// 1 when control_rate_hz is unset.
+int CommandHoldFrames(const Scenario& s);
+
 // Builds the engine for a scenario's perturbations. Throws InputError naming the key when a
-// perturbation refers to something the model does not have (e.g. an unknown light).
+// perturbation refers to something the model does not have (e.g. an unknown light). Applies the
+// model-side settings at once: target material, occluder geoms, joint_velocity_saturation (caps
+// every actuator's ctrlrange), so call it after CreateServoWorld.
 std::unique_ptr<PerturbationEngine> MakePerturbationEngine(const Scenario& s, mjModel* m);
 
 }  // namespace pmvs

@@ -68,6 +68,11 @@ Renderer::~Renderer() {
   mjv_freeScene(&scn_);
 }
 
+void Renderer::UploadTexture(int texid) {
+  gl_->MakeCurrent();
+  mjr_uploadTexture(model_, &con_, texid);
+}
+
 void Renderer::RenderRaw(const mjData* d, int camera_id, unsigned char* rgb, float* depth) {
   gl_->MakeCurrent();
   cam_.fixedcamid = camera_id;

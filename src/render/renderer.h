@@ -51,6 +51,8 @@ class Renderer {
   const RenderOptions& options() const { return options_; }
   const GlContext& gl() const { return *gl_; }
   mjvOption& option() { return opt_; }
+  // Re-uploads texture texid from m->tex_rgb after it was edited (perturbations.static_occlusion).
+  void UploadTexture(int texid);
 
   // Called after mjv_updateScene on every render: may append decorative geoms (markers in tests
   // and videos) to the scene. Pass nullptr to clear.

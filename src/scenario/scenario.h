@@ -88,6 +88,9 @@ struct ServoConfig {
   double lost_m00_fraction = 0.2;  // target lost when m00 < fraction * m00*
   int divergence_frames = 30;      // frames of growing error before the run is called diverged
   WeightedConfig weighted;
+  // Moments law: estimate a global intensity gain between the desired and current images (ratio of
+  // the 90th percentiles of the non-background pixels) and divide it out before the moments.
+  bool intensity_compensation = false;
 };
 
 struct PhysicsConfig {

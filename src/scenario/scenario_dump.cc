@@ -114,7 +114,8 @@ json ServoJson(const ServoConfig& s) {
           {"border", {{"policy", s.border.policy}, {"margin_px", s.border.margin_px}}},
           {"lost_m00_fraction", s.lost_m00_fraction},
           {"divergence_frames", s.divergence_frames},
-          {"weighted", {{"K", s.weighted.K}}}};
+          {"weighted", {{"K", s.weighted.K}}},
+          {"intensity_compensation", s.intensity_compensation}};
 }
 
 // Block-style YAML from JSON. Strings are always quoted, so a name like "true" or "1e3" reads

@@ -130,6 +130,7 @@ void ParseServo(MapReader r, ServoConfig* s) {
     w.Double("K", &s->weighted.K, NonNegative());
     w.Finish();
   }
+  r.Bool("intensity_compensation", &s->intensity_compensation);
   r.Finish();
 }
 

@@ -1,0 +1,43 @@
+# Robustness suite (issue 5, docs/robustness.md): two occluders (box and sphere) cross the view before 3 s
+# Base: 6 DOF from dT = [0.05, -0.04, 0.15] m, dR = [5, -5, 15] deg, natural.png, 320 x 240.
+name: rob_occluder_two
+description: "two occluders (box and sphere) cross the view before 3 s"
+scene: models/scene_plane.xml
+texture: textures/natural.png
+camera:
+  width: 320
+  height: 240
+  fovy_deg: 45
+  rate_hz: 30
+target:
+  size_m: 0.4
+desired:
+  depth_m: 0.8
+  rotation_deg: 0
+initial:
+  translation_m: [0.05, -0.04, 0.15]
+  rotation_deg: [5, -5, 15]
+servo:
+  law: moments
+  features: [xn, yn, an, sx, sy, alpha]
+  dof: [vx, vy, vz, wx, wy, wz]
+  gain: 1.0
+  interaction: desired
+  max_iterations: 900
+  tolerance: 1.0e-6
+output:
+  frame_every: 0
+perturbations:
+  occluders:
+    - shape: box
+      size: [0.05, 0.05, 0.01]
+      rgba: [0.9, 0.9, 0.9, 1]
+      path:
+        - {t_s: 0.3, position_m: [-0.7, 0.05, 0.4]}
+        - {t_s: 2.0, position_m: [0.7, 0.05, 0.4]}
+    - shape: sphere
+      size: [0.04, 0.04, 0.04]
+      rgba: [0.2, 0.2, 0.2, 1]
+      path:
+        - {t_s: 0.5, position_m: [0.0, -0.7, 0.5]}
+        - {t_s: 3.0, position_m: [0.0, 0.7, 0.5]}

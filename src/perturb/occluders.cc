@@ -1,0 +1,89 @@
+// Moving occluders: the scene pre-declares mocap bodies "occluder0".."occluderN-1", each with one
+// geom of the same name (MuJoCo 2.2 cannot add bodies at run time). A used slot gets the
+// occluder's geom type, size and colour; unused slots stay far outside the view.
+#include <algorithm>
+#include <string>
+
+#include "core/error.h"
+#include "perturb/perturb_internal.h"
+
+namespace pmvs {
+namespace {
+const double kHidden[3] = {0.0, 0.0, -1000.0};  // far beyond zfar, below the floor
+std::string SlotName(int i) { return "occluder" + std::to_string(i); }
+}  // namespace
+
+Eigen::Vector3d PathPosition(const std::vector<OccluderWaypoint>& path, double t) {
+  if (path.empty()) return Eigen::Vector3d(kHidden[0], kHidden[1], kHidden[2]);
+  if (t <= path.front().t_s) return path.front().position_m;
+  for (size_t i = 1; i < path.size(); ++i) {
+    if (t < path[i].t_s) {
+      const double w = (t - path[i - 1].t_s) / (path[i].t_s - path[i - 1].t_s);
+      return path[i - 1].position_m + w * (path[i].position_m - path[i - 1].position_m);
+    }
+  }
+  return path.back().position_m;
+}
+
+int OccluderSet::CountSlots(const mjModel* m) {
+  int n = 0;
+  while (true) {
+    const int b = mj_name2id(m, mjOBJ_BODY, SlotName(n).c_str());
+    if (b < 0 || m->body_mocapid[b] < 0 || mj_name2id(m, mjOBJ_GEOM, SlotName(n).c_str()) < 0) break;
+    ++n;
+  }
+  return n;
+}
+
+OccluderSet::OccluderSet(const std::vector<Occluder>& occluders, mjModel* m)
+    : occluders_(occluders) {
+  const int slots = CountSlots(m);
+  if (static_cast<int>(occluders.size()) > slots) {
+    throw InputError("perturbations.occluders: " + std::to_string(occluders.size()) +
+                     " occluders, but the scene has " + std::to_string(slots) +
+                     " occluder slots (mocap bodies occluder0..)");
+  }
+  for (int i = 0; i < slots; ++i) {
+    const int b = mj_name2id(m, mjOBJ_BODY, SlotName(i).c_str());
+    body_.push_back(b);
+    geom_.push_back(mj_name2id(m, mjOBJ_GEOM, SlotName(i).c_str()));
+    mocap_.push_back(m->body_mocapid[b]);
+  }
+  for (size_t i = 0; i < occluders.size(); ++i) {
+    const Occluder& o = occluders[i];
+    const int g = geom_[i];
+    m->geom_type[g] = o.shape == "sphere" ? mjGEOM_SPHERE
+                      : o.shape == "cylinder" ? mjGEOM_CYLINDER : mjGEOM_BOX;
+    for (int c = 0; c < 3; ++c) m->geom_size[3 * g + c] = o.size(c);
+    for (int c = 0; c < 4; ++c) m->geom_rgba[4 * g + c] = static_cast<float>(o.rgba(c));
+    m->geom_rbound[g] = o.size.norm();
+    m->geom_matid[g] = -1;
+  }
+}
+
+void OccluderSet::Place(mjModel* m, mjData* d, int slot, const double pos[3]) const {
+  // Mocap target for the next physics step, and the kinematics the renderer reads now (a mocap
+  // body's geom sits at its origin), so no mj_forward is needed between physics and render.
+  for (int c = 0; c < 3; ++c) {
+    d->mocap_pos[3 * mocap_[slot] + c] = pos[c];
+    d->xpos[3 * body_[slot] + c] = pos[c];
+    d->geom_xpos[3 * geom_[slot] + c] = pos[c] + m->geom_pos[3 * geom_[slot] + c];
+  }
+}
+
+void OccluderSet::Hide(mjModel* m, mjData* d) const {
+  for (size_t i = 0; i < body_.size(); ++i) Place(m, d, static_cast<int>(i), kHidden);
+}
+
+void OccluderSet::Apply(mjModel* m, mjData* d, double t) const {
+  for (size_t i = 0; i < body_.size(); ++i) {
+    if (i < occluders_.size()) {
+      const Eigen::Vector3d p = PathPosition(occluders_[i].path, t);
+      Place(m, d, static_cast<int>(i), p.data());
+    } else {
+      Place(m, d, static_cast<int>(i), kHidden);
+    }
+  }
+}
+
+}  // namespace pmvs
