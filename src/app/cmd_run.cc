@@ -1,6 +1,7 @@
 // pmvs run [SCENARIO] [--out DIR] [--set key.path=value ...]: one servo run (README, "pmvs run").
 // With no scenario it runs the embedded default, the paper's 6-DOF simulation.
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -14,7 +15,7 @@ namespace {
 struct RunArgs {
   std::string scenario, out, gl;
   std::vector<std::string> sets;
-  bool quiet = false, no_frames = false, report = false;
+  bool quiet = false, no_frames = false, report = false, video = false;
 };
 
 int Run(const RunArgs& a) {
@@ -25,6 +26,7 @@ int Run(const RunArgs& a) {
   opt.out_dir = a.out;
   opt.progress = !a.quiet;
   opt.write_frames = !a.no_frames;
+  opt.video = a.video;
   const RunResult r = RunServo(sc, opt);
   const auto& pe = r.summary["final_pose_error"];
   std::printf("%s: %s after %d iterations, final error %.3f mm, %.4f deg -> %s/summary.json\n",
@@ -32,8 +34,8 @@ int Run(const RunArgs& a) {
               pe["translation_norm_mm"].get<double>(), pe["rotation_norm_deg"].get<double>(),
               r.out_dir.c_str());
   if (a.report || sc.output.report) {
-    const std::string cmd = "python3 \"" + std::string(PMVS_SOURCE_DIR) + "/scripts/report.py\" \"" +
-                            r.out_dir + "\"";
+    const std::string cmd = "/usr/bin/python3 \"" + std::string(PMVS_SOURCE_DIR) +
+                            "/scripts/report.py\" \"" + r.out_dir + "\"";
     if (std::system(cmd.c_str()) != 0) {
       std::fprintf(stderr, "pmvs: the report could not be written (%s)\n", cmd.c_str());
       return kExitRunFailed;
@@ -54,6 +56,8 @@ CommandAction AddRunCommand(CLI::App& app) {
   c->add_flag("--quiet", a->quiet, "no progress output");
   c->add_flag("--no-frames", a->no_frames, "write no images (log and summary only)");
   c->add_flag("--report", a->report, "write RUN_DIR/report/ at the end (scripts/report.py)");
+  c->add_flag("--video", a->video,
+              "also render the overview camera to frames/overview_*.png (for report/run.mp4)");
   return [a] { return Run(*a); };
 }
 

@@ -2,5 +2,6 @@
 PMVS_COMMAND(AddMomentsCommand)  // cmd_moments.cc
 PMVS_COMMAND(AddRunCommand)      // cmd_run.cc
 PMVS_COMMAND(AddRenderCommand)   // cmd_render.cc
+PMVS_COMMAND(AddReportCommand)   // cmd_report.cc
 PMVS_COMMAND(AddCampaignCommand)       // cmd_campaign.cc
 PMVS_COMMAND(AddCampaignMergeCommand)  // cmd_campaign_merge.cc

@@ -17,6 +17,7 @@
 #include "io/versions.h"
 #include "loop/control_callback.h"
 #include "loop/interrupt.h"
+#include "loop/progress.h"
 #include "loop/run_log.h"
 #include "loop/servo_world.h"
 #include "perturb/perturbation_engine.h"
@@ -64,6 +65,12 @@ RunResult RunServo(const Scenario& sc, const RunOptions& opt) {
 
   std::unique_ptr<ServoLaw> law = MakeServoLaw(sc.servo);
   std::unique_ptr<ServoWorld> world = CreateServoWorld(sc);
+  // --video: the external view too, every frame_every frames (every frame when that is 0).
+  const int overview_cam =
+      opt.video && opt.write_frames ? mj_name2id(world->m(), mjOBJ_CAMERA, "overview") : -1;
+  if (opt.video && opt.write_frames && overview_cam < 0)
+    throw InputError("--video: the scene has no camera named \"overview\"");
+  const int video_every = std::max(1, sc.output.frame_every);
   // Perturbations (issue 5, src/perturb): world, sensor and controller side.
   std::unique_ptr<PerturbationEngine> perturb = MakePerturbationEngine(sc, world->m());
   perturb->set_texture_uploader([&world](int id) { world->renderer->UploadTexture(id); });
@@ -101,7 +108,7 @@ RunResult RunServo(const Scenario& sc, const RunOptions& opt) {
   int growing = 0, it = 0, border_frames = 0;
   ServoCommand cmd;
   GrayImage img;
-  const bool tty = opt.progress && isatty(STDERR_FILENO);
+  Progress progress(opt.progress, sc.servo.max_iterations);
   for (it = 0; it < sc.servo.max_iterations; ++it) {
     const auto t0 = Clock::now();
     perturb->ApplyWorld(m, d, d->time);
@@ -128,10 +135,13 @@ RunResult RunServo(const Scenario& sc, const RunOptions& opt) {
     border_frames += rec.border_touch;
     if (opt.write_frames) {
       if (it == 0) WritePng(dir + "/initial.png", img);
-      if (sc.output.frame_every > 0 && it % sc.output.frame_every == 0) {
+      if ((sc.output.frame_every > 0 && it % sc.output.frame_every == 0) ||
+          (overview_cam >= 0 && it % video_every == 0)) {
         WritePng(FramePath(dir, "frame", it), img);
         if (sc.output.save_diff) WritePng(FramePath(dir, "diff", it), AbsDiff(img, desired));
       }
+      if (overview_cam >= 0 && it % video_every == 0)
+        WritePng(FramePath(dir, "overview", it), world->renderer->RenderRgb(d, overview_cam));
     }
 
     // Stop conditions, checked before anything reaches the joints.
@@ -176,13 +186,9 @@ RunResult RunServo(const Scenario& sc, const RunOptions& opt) {
     t_feat.push_back(Ms(t1, t2));
     t_ctrl.push_back(Ms(t2, t3));
     t_iter.push_back(Ms(t0, t3));
-    if (opt.progress && (it % 50 == 0)) {
-      std::fprintf(stderr, tty ? "\r  iteration %5d  |e| = %.3e  %.1f it/s   " :
-                                 "  iteration %5d  |e| = %.3e  %.1f it/s\n",
-                   it, cmd.error_norm, 1000.0 / std::max(1e-9, Median(t_iter)));
-    }
+    progress.Update(it, cmd.error_norm);
   }
-  if (tty) std::fprintf(stderr, "\n");
+  progress.Finish();
   ctl.v_c.setZero();
   log.Close();
   const PoseError final_pose = ComputePoseError(w_T_des, world->CameraPose());

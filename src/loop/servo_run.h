@@ -16,6 +16,10 @@ struct RunOptions {
   std::string out_dir;     // empty: scenario.output.dir
   bool progress = true;    // progress on stderr (a bar on a TTY, plain lines otherwise)
   bool write_frames = true;
+  // Also render the scene camera "overview" (external view of the gantry) to
+  // frames/overview_%05d.png, every output.frame_every frames (every frame when that is < 1),
+  // for scripts/report.py's run.mp4.
+  bool video = false;
 };
 
 struct RunResult {

@@ -1,0 +1,54 @@
+// pmvs report RUN_DIR: writes RUN_DIR/report/ (figures of the paper's Fig. 2, montage, run.mp4
+// when the run was made with --video, report.html) with scripts/report.py (docs/report.md).
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "app/command.h"
+#include "core/error.h"
+
+namespace pmvs::app {
+namespace {
+
+struct ReportArgs {
+  std::string run_dir;
+  bool no_video = false;
+};
+
+// Single-quoted for /bin/sh.
+std::string ShellQuote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+int Report(const ReportArgs& a) {
+  namespace fs = std::filesystem;
+  if (!fs::is_directory(a.run_dir)) throw InputError("no such run directory: " + a.run_dir);
+  const std::string summary = (fs::path(a.run_dir) / "summary.json").string();
+  if (!fs::is_regular_file(summary)) throw InputError("no summary.json in the run directory: " + summary);
+  std::string cmd = "/usr/bin/python3 " +
+                    ShellQuote(std::string(PMVS_SOURCE_DIR) + "/scripts/report.py") + " " +
+                    ShellQuote(a.run_dir);
+  if (a.no_video) cmd += " --no-video";
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0) {
+    std::fprintf(stderr, "pmvs: the report could not be written (%s)\n", cmd.c_str());
+    return kExitRunFailed;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+CommandAction AddReportCommand(CLI::App& app) {
+  auto a = std::make_shared<ReportArgs>();
+  CLI::App* c = app.add_subcommand(
+      "report", "Write RUN_DIR/report/: Fig. 2 panels, montage, video, report.html");
+  c->add_option("run_dir", a->run_dir, "a directory written by pmvs run")->required();
+  c->add_flag("--no-video", a->no_video, "skip run.mp4 even when overview frames exist");
+  return [a] { return Report(*a); };
+}
+
+}  // namespace pmvs::app
