@@ -43,8 +43,8 @@ def main(argv):
             x = 0.5 * (s["translation_mm"][0] + s["translation_mm"][1])
             xs.append(x)
             ys.append(s["success_rate"])
-            lo.append(s["success_rate"] - s["wilson95"][0])
-            hi.append(s["wilson95"][1] - s["success_rate"])
+            lo.append(max(0.0, s["success_rate"] - s["wilson95"][0]))
+            hi.append(max(0.0, s["wilson95"][1] - s["success_rate"]))
             if x not in ticks:
                 ticks.append(x)
                 ticklabels.append("%.0f-%.0f mm\n%.0f-%.0f deg" % (*s["translation_mm"], *s["rotation_deg"]))

@@ -176,8 +176,8 @@ void Wilson95(int k, int n, double* lo, double* hi) {
   const double denom = 1 + z2 / n;
   const double centre = (p + z2 / (2 * n)) / denom;
   const double half = z * std::sqrt(p * (1 - p) / n + z2 / (4.0 * n * n)) / denom;
-  *lo = std::max(0.0, centre - half);
-  *hi = std::min(1.0, centre + half);
+  *lo = k == 0 ? 0.0 : std::max(0.0, centre - half);  // exact at the ends, despite rounding
+  *hi = k == n ? 1.0 : std::min(1.0, centre + half);
 }
 
 nlohmann::json Summarize(const CampaignConfig& c, const std::vector<ResultRow>& rows,
