@@ -50,6 +50,7 @@ class MomentsLaw : public ServoLaw {
 
   ServoCommand Step(const ServoFrame& f) override {
     ServoCommand out;
+    out.tolerance = config_.tolerance;
     // Optional global-gain compensation: scale the image so its target brightness matches I*'s.
     GrayImage scaled;
     const GrayImage* image = f.image;

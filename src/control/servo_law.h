@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <nlohmann/json.hpp>
 
 #include "core/image.h"
 #include "core/intrinsics.h"
@@ -37,6 +38,7 @@ struct ServoCommand {
   std::string message;            // why, when status is not kOk
   Eigen::VectorXd s, s_star, e;   // the law's logged features (may be empty for dense laws)
   double error_norm = 0;          // |e|, the quantity the convergence test uses
+  double tolerance = 0;           // converged when error_norm < tolerance (the law's own scale)
   double condition = 0;           // condition number of the interaction matrix used
   double m00 = 0;                 // photometric area of the current image (0 when unused)
   std::string phase;              // e.g. "moments" or "luminance" for the hybrid law
@@ -50,6 +52,8 @@ class ServoLaw {
   virtual ServoCommand Step(const ServoFrame& frame) = 0;
   // Names of the entries of ServoCommand::s (log.csv columns).
   virtual std::vector<std::string> FeatureNames() const = 0;
+  // Law-specific facts for summary.json (e.g. the hybrid law's switch iteration).
+  virtual nlohmann::json Summary() const { return nlohmann::json::object(); }
 };
 
 using ServoLawFactory = std::unique_ptr<ServoLaw> (*)(const ServoConfig& config);

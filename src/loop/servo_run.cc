@@ -65,16 +65,16 @@ RunResult RunServo(const Scenario& sc, const RunOptions& opt) {
 
   std::unique_ptr<ServoLaw> law = MakeServoLaw(sc.servo);
   std::unique_ptr<ServoWorld> world = CreateServoWorld(sc);
+  // Perturbations (issue 5, src/perturb): world, sensor and controller side.
+  std::unique_ptr<PerturbationEngine> perturb = MakePerturbationEngine(sc, world->m());
+  perturb->set_texture_uploader([&world](int id) { world->renderer->UploadTexture(id); });
+  const Intrinsics k_ctl = perturb->ControllerIntrinsics(world->k);
   // --video: the external view too, every frame_every frames (every frame when that is 0).
   const int overview_cam =
       opt.video && opt.write_frames ? mj_name2id(world->m(), mjOBJ_CAMERA, "overview") : -1;
   if (opt.video && opt.write_frames && overview_cam < 0)
     throw InputError("--video: the scene has no camera named \"overview\"");
   const int video_every = std::max(1, sc.output.frame_every);
-  // Perturbations (issue 5, src/perturb): world, sensor and controller side.
-  std::unique_ptr<PerturbationEngine> perturb = MakePerturbationEngine(sc, world->m());
-  perturb->set_texture_uploader([&world](int id) { world->renderer->UploadTexture(id); });
-  const Intrinsics k_ctl = perturb->ControllerIntrinsics(world->k);
   const Eigen::Isometry3d w_T_des = world->world_T_target * DesiredTargetPose(sc).inverse();
   const Eigen::Isometry3d w_T_init = world->world_T_target * InitialTargetPose(sc).inverse();
 
@@ -158,7 +158,7 @@ RunResult RunServo(const Scenario& sc, const RunOptions& opt) {
     } else if (rec.border_touch && sc.servo.border.policy == "stop") {
       status = RunStatus::kBorder;
       message = "the target touches the image border (constant-border assumption broken)";
-    } else if (cmd.error_norm < sc.servo.tolerance &&
+    } else if (cmd.error_norm < cmd.tolerance &&
                std::max(cmd.v.norm(), rec.qdot.norm()) < sc.servo.still_velocity) {
       status = RunStatus::kConverged;
     } else if (rec.joint_limit) {
@@ -206,6 +206,8 @@ RunResult RunServo(const Scenario& sc, const RunOptions& opt) {
   s["final_feature_error_norm"] = cmd.error_norm;
   s["final_feature_error"] = std::vector<double>(cmd.e.data(), cmd.e.data() + cmd.e.size());
   s["feature_names"] = law->FeatureNames();
+  s["law"] = sc.servo.law;
+  s["law_details"] = law->Summary();
   s["border_touch_frames"] = border_frames;
   s["interaction_uses_true_plane"] = sc.servo.interaction != "desired";
   s["timing"] = {{"render_ms", Median(t_render)}, {"features_ms", Median(t_feat)},

@@ -51,6 +51,7 @@ struct LuminanceConfig {
   int border_px = 10;  // pixels ignored along the image border (the gradients need neighbours)
   double mu_initial = 0.01;
   double mu_final = 1e-4;
+  double tolerance = 2e-5;  // converged when the RMS intensity error (on [0, 1]) is below this
   int switch_iteration = 90;   // iteration at which mu goes from mu_initial to mu_final
   std::optional<double> gain;  // lambda of the luminance law; unset = servo.gain
   std::string method = "levenberg_marquardt";  // or "gauss_newton"

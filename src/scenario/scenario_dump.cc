@@ -92,6 +92,7 @@ json ServoJson(const ServoConfig& s) {
               {"mu_initial", s.luminance.mu_initial},
               {"mu_final", s.luminance.mu_final},
               {"switch_iteration", s.luminance.switch_iteration},
+              {"tolerance", s.luminance.tolerance},
               {"method", s.luminance.method}};
   PutOpt(lum, "gain", s.luminance.gain);
   return {{"law", s.law},

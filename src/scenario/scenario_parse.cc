@@ -106,6 +106,7 @@ void ParseServo(MapReader r, ServoConfig* s) {
     l.Double("mu_initial", &c.mu_initial, NonNegative());
     l.Double("mu_final", &c.mu_final, NonNegative());
     l.Int("switch_iteration", &c.switch_iteration, 0, INT_MAX);
+    l.Double("tolerance", &c.tolerance, Positive());
     l.Double("gain", &c.gain, Positive());
     l.OneOf("method", &c.method, {"levenberg_marquardt", "gauss_newton"});
     l.Finish();

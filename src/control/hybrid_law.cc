@@ -1,0 +1,65 @@
+// The paper's recommendation (section IV-B): photometric moments first, for their large
+// convergence domain, then pure luminance near convergence, for its accuracy. The switch happens
+// once, when |s - s*| of the moments falls below servo.hybrid.switch_feature_error, or the RMS
+// image error (on [0, 1]) below servo.hybrid.switch_image_error when that is set (> 0). The
+// moment features are logged throughout; phase and switch iteration go to log.csv and summary.json.
+#include "control/servo_law.h"
+
+namespace pmvs {
+
+std::unique_ptr<ServoLaw> MakeMomentsLaw(const ServoConfig& config);
+std::unique_ptr<ServoLaw> MakeLuminanceLaw(const ServoConfig& config);
+
+namespace {
+
+class HybridLaw : public ServoLaw {
+ public:
+  explicit HybridLaw(const ServoConfig& c)
+      : config_(c), moments_(MakeMomentsLaw(c)), luminance_(MakeLuminanceLaw(c)) {}
+
+  void Teach(const GrayImage& desired, const Intrinsics& k, const Plane& plane) override {
+    moments_->Teach(desired, k, plane);
+    luminance_->Teach(desired, k, plane);
+  }
+
+  ServoCommand Step(const ServoFrame& f) override {
+    ServoCommand m = moments_->Step(f);
+    if (switch_iteration_ < 0 && m.status == LawStatus::kOk) {
+      const bool by_features = m.error_norm < config_.hybrid.switch_feature_error;
+      bool by_image = false;
+      if (config_.hybrid.switch_image_error > 0) {
+        by_image = luminance_->Step(f).error_norm < config_.hybrid.switch_image_error;
+      }
+      if (by_features || by_image) switch_iteration_ = f.iteration;
+    }
+    if (switch_iteration_ < 0) return m;
+    ServoCommand l = luminance_->Step(f);
+    // Keep the moment features in the log, so both phases plot on one axis.
+    l.s = m.s;
+    l.s_star = m.s_star;
+    l.e = m.e;
+    return l;
+  }
+
+  std::vector<std::string> FeatureNames() const override { return moments_->FeatureNames(); }
+
+  nlohmann::json Summary() const override {
+    return {{"switch_iteration", switch_iteration_},
+            {"switched", switch_iteration_ >= 0},
+            {"switch_feature_error", config_.hybrid.switch_feature_error},
+            {"switch_image_error", config_.hybrid.switch_image_error}};
+  }
+
+ private:
+  ServoConfig config_;
+  std::unique_ptr<ServoLaw> moments_, luminance_;
+  int switch_iteration_ = -1;
+};
+
+}  // namespace
+
+std::unique_ptr<ServoLaw> MakeHybridLaw(const ServoConfig& config) {
+  return std::make_unique<HybridLaw>(config);
+}
+
+}  // namespace pmvs

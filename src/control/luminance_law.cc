@@ -1,0 +1,97 @@
+// Photometric (pure luminance) servoing, Collewet & Marchand (2011): s = I over the image minus a
+// border, L_I of eq. (13) at the desired pose, and the Levenberg-Marquardt-like law
+//   v = -lambda (H + mu diag(H))^-1 L^T (I - I*),  H = L^T L,
+// with mu scheduled from mu_initial to mu_final at switch_iteration (ViSP's
+// photometricVisualServoing example: lambda 30, mu 0.01 then 1e-4 after 90 iterations), or the
+// Gauss-Newton variant (mu = 0). Intensities stay in gray levels 0..255 as in ViSP; the reported
+// error norm is the RMS intensity error on the [0, 1] scale.
+#include <cmath>
+
+#include <Eigen/Cholesky>
+
+#include "control/servo_law.h"
+#include "control/twist_solver.h"
+#include "core/error.h"
+#include "features/luminance.h"
+
+namespace pmvs {
+namespace {
+
+class LuminanceLaw : public ServoLaw {
+ public:
+  explicit LuminanceLaw(const ServoConfig& c);
+  void Teach(const GrayImage& desired, const Intrinsics& k, const Plane& plane) override;
+  ServoCommand Step(const ServoFrame& f) override;
+  std::vector<std::string> FeatureNames() const override { return {}; }
+
+ private:
+  ServoConfig config_;
+  std::array<bool, 6> mask_;
+  Eigen::VectorXd s_star_;
+  Eigen::MatrixXd L_, H_;  // L at the desired pose (controlled columns), H = L^T L
+  int iterations_ = 0;
+};
+
+LuminanceLaw::LuminanceLaw(const ServoConfig& c) : config_(c), mask_(DofMask(c.dof)) {
+  const std::string& m = c.luminance.method;
+  if (m != "levenberg_marquardt" && m != "gauss_newton") {
+    throw InputError("servo.luminance.method: '" + m +
+                     "' is not one of levenberg_marquardt, gauss_newton");
+  }
+}
+
+void LuminanceLaw::Teach(const GrayImage& desired, const Intrinsics& k, const Plane& plane) {
+  const LuminanceFeature f = ComputeLuminance(desired, k, plane, config_.luminance.border_px);
+  s_star_ = f.s;
+  std::vector<int> cols;
+  for (int i = 0; i < 6; ++i)
+    if (mask_[i]) cols.push_back(i);
+  L_.resize(f.L.rows(), cols.size());
+  for (size_t j = 0; j < cols.size(); ++j) L_.col(j) = f.L.col(cols[j]);
+  H_ = L_.transpose() * L_;
+}
+
+ServoCommand LuminanceLaw::Step(const ServoFrame& f) {
+  ServoCommand out;
+  out.phase = "luminance";
+  out.tolerance = config_.luminance.tolerance;
+  const Eigen::VectorXd s = LuminanceValues(*f.image, config_.luminance.border_px);
+  if (s.size() != s_star_.size()) throw MathError("luminance: image size changed since teach");
+  const Eigen::VectorXd e = s - s_star_;
+  out.error_norm = std::sqrt(e.squaredNorm() / e.size()) / 255.0;
+  out.m00 = s.sum();
+  if (!e.allFinite()) {
+    out.status = LawStatus::kNonFinite;
+    out.message = "non-finite intensities";
+    return out;
+  }
+  const bool lm = config_.luminance.method == "levenberg_marquardt";
+  const double mu = !lm ? 0.0
+                        : (iterations_ < config_.luminance.switch_iteration
+                               ? config_.luminance.mu_initial
+                               : config_.luminance.mu_final);
+  ++iterations_;
+  const double lambda = config_.luminance.gain.value_or(ServoGain(config_, out.error_norm));
+  const Eigen::MatrixXd A = H_ + mu * Eigen::MatrixXd(H_.diagonal().asDiagonal());
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(A);
+  const Eigen::VectorXd sv = svd.singularValues();
+  out.condition = sv(sv.size() - 1) > 0 ? sv(0) / sv(sv.size() - 1) : INFINITY;
+  if (!(out.condition < 1e12)) {
+    out.status = LawStatus::kSingular;
+    out.message = "luminance Hessian singular (no texture in view?)";
+    return out;
+  }
+  const Eigen::VectorXd vs = -lambda * A.ldlt().solve(L_.transpose() * e);
+  int j = 0;
+  for (int i = 0; i < 6; ++i)
+    if (mask_[i]) out.v(i) = vs(j++);
+  return out;
+}
+
+}  // namespace
+
+std::unique_ptr<ServoLaw> MakeLuminanceLaw(const ServoConfig& config) {
+  return std::make_unique<LuminanceLaw>(config);
+}
+
+}  // namespace pmvs
