@@ -18,17 +18,22 @@ function(pmvs_add_tests dir labels libs needs_cli)
     if(needs_cli)
       add_dependencies(${name} pmvs)
     endif()
-    set(_labels "${labels}")
-    if(name STREQUAL "report_test")  # pmvs report + headless Chromium (tests/gl/report_test.cc)
-      list(APPEND _labels report)
-    endif()
-    gtest_discover_tests(${name} PROPERTIES LABELS "${_labels}" DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
   endforeach()
 endfunction()
 
 pmvs_add_tests(math "unit;math" "pmvs_math" OFF)
 pmvs_add_tests(unit "unit" "pmvs_sim" ON)
 pmvs_add_tests(gl "gl" "pmvs_sim" ON)
+# report_test (pmvs report + headless Chromium) also gets label "report". gtest_discover_tests
+# drops all but the first label of a list, so set them from a ctest include run after discovery.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/report_labels.cmake
+  "if(EXISTS \"${CMAKE_CURRENT_BINARY_DIR}/report_test[1]_tests.cmake\")\n"
+  "  set_tests_properties(ReportCommand.MissingRunDirOrSummaryIsAUsageError\n"
+  "    ReportCommand.ShortRunReportLoadsInChromium PROPERTIES LABELS \"gl;report\")\n"
+  "endif()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+  ${CMAKE_CURRENT_BINARY_DIR}/report_labels.cmake)
 pmvs_add_tests(robustness "robustness;gl" "pmvs_sim" ON)
 if(VISP_FOUND)
   file(GLOB _visp_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/visp/*_test.cc)
