@@ -1,5 +1,6 @@
 #include <cstdio>
 #include <exception>
+#include <string>
 #include <vector>
 
 #include "app/command.h"
@@ -29,8 +30,12 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? kExitOk : kExitUsage;
+    if (e.get_exit_code() == 0) return app.exit(e) == 0 ? kExitOk : kExitUsage;  // --help
+    // A bad argument: one line on stderr, like every other input error (docs/reliability.md).
+    std::string msg = e.what();
+    for (char& ch : msg) if (ch == '\n' || ch == '\r') ch = ' ';
+    std::fprintf(stderr, "pmvs: error: %s (see pmvs --help)\n", msg.c_str());
+    return kExitUsage;
   }
   try {
     for (auto& [sub, action] : commands) {

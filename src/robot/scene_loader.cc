@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -91,9 +92,18 @@ void PngSize(const std::string& path, int* width, int* height) {
   if (in.gcount() != 24 || !std::equal(kSig, kSig + 8, h)) {
     throw InputError("texture " + path + " is not a PNG");
   }
-  auto be32 = [&](int o) { return (h[o] << 24) | (h[o + 1] << 16) | (h[o + 2] << 8) | h[o + 3]; };
-  *width = be32(16);
-  *height = be32(20);
+  auto be32 = [&](int o) {
+    return (std::uint32_t{h[o]} << 24) | (std::uint32_t{h[o + 1]} << 16) |
+           (std::uint32_t{h[o + 2]} << 8) | std::uint32_t{h[o + 3]};
+  };
+  const std::uint32_t w = be32(16), ht = be32(20);
+  // PNG allows 1 .. 2^31-1; 0 would divide the target height by zero below.
+  if (w == 0 || ht == 0 || w > 0x7fffffffu || ht > 0x7fffffffu) {
+    throw InputError("texture " + path + " has an invalid PNG size " + std::to_string(w) + "x" +
+                     std::to_string(ht));
+  }
+  *width = static_cast<int>(w);
+  *height = static_cast<int>(ht);
 }
 
 ModelPtr LoadModel(const std::string& path, std::string* compile_warning) {
@@ -135,6 +145,14 @@ Scene LoadScene(const SceneOptions& options) {
   }
   try {
     scene.model = Compile(tmp.string(), path, &scene.compile_warning);
+  } catch (const InputError& e) {
+    fs::remove(tmp);
+    // A texture that passes PngSize but does not decode fails inside MuJoCo's compiler, whose
+    // message names only the scene and "target_tex": name the file too.
+    const std::string msg = e.what();
+    if (!options.texture_path.empty() && msg.find("target_tex") != std::string::npos)
+      throw InputError(msg + " (texture " + options.texture_path + ")");
+    throw;
   } catch (...) {
     fs::remove(tmp);
     throw;

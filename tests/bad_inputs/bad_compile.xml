@@ -1,0 +1,16 @@
+<!-- Bad input: well-formed XML that MuJoCo's compiler rejects (a geom of unknown type "teapot").
+     It has the elements the scene loader rewrites (target_tex, target_mesh, target_body), so the
+     failure is MuJoCo's own message. -->
+<mujoco model="bad_compile">
+  <asset>
+    <texture name="target_tex" type="2d" file="../../textures/graffiti.png"/>
+    <material name="target_mat" texture="target_tex"/>
+    <mesh name="target_mesh" vertex="-0.2 -0.2 0  0.2 -0.2 0  0.2 0.2 0  -0.2 0.2 0  -0.2 -0.2 -0.002  0.2 -0.2 -0.002  0.2 0.2 -0.002  -0.2 0.2 -0.002"/>
+  </asset>
+  <worldbody>
+    <body name="target_body" pos="0 0 0" quat="1 0 0 0">
+      <geom name="target" type="mesh" mesh="target_mesh" material="target_mat" mass="0"/>
+    </body>
+    <geom name="blob" type="teapot" size="0.1"/>
+  </worldbody>
+</mujoco>

@@ -1,0 +1,2 @@
+# Bad input: the MJCF scene file does not exist.
+scene: no_such_scene.xml

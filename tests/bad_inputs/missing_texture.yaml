@@ -1,0 +1,2 @@
+# Bad input: the texture file does not exist.
+texture: no_such_texture.png

@@ -1,0 +1,2 @@
+# Bad input: a scene without the camera named 'camera'.
+scene: no_camera.xml

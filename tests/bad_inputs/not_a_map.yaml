@@ -1,0 +1,3 @@
+# Bad input: a scenario must be a map, not a list.
+- camera
+- servo

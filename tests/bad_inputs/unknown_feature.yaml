@@ -1,0 +1,3 @@
+# Bad input: a feature name that does not exist.
+servo:
+  features: [xn, yn, moment_of_truth]

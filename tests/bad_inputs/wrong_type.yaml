@@ -1,0 +1,3 @@
+# Bad input: a string where an integer is expected.
+camera:
+  width: wide

@@ -1,0 +1,3 @@
+# Bad input: a NaN gain.
+servo:
+  gain: .nan

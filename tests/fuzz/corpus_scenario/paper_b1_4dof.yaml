@@ -1,0 +1,32 @@
+# The paper's experiment B1: 4 DOF (vx, vy, vz, wz) with the features (xn, yn, an, alpha), from
+# dM = [-10 cm, 8 cm, -25 cm, 35 deg], lambda = 0.2, Z* = 0.8 m. Reported final error:
+# [-1.17, -4.52, -1.31] mm and 0.09 deg.
+name: paper_b1_4dof
+description: "Bakthavatchalam et al. ICRA 2013, experiment B1: 4 DOF, dM = [-10 cm, 8 cm, -25 cm, 35 deg]"
+scene: models/scene_plane.xml
+texture: textures/graffiti.png
+camera:
+  width: 640
+  height: 480
+  fovy_deg: 45
+  rate_hz: 30
+target:
+  size_m: 0.4
+desired:
+  depth_m: 0.8
+  rotation_deg: 0
+initial:
+  translation_m: [-0.10, 0.08, -0.25]
+  rotation_deg: [0, 0, 35]
+servo:
+  law: moments
+  features: [xn, yn, an, alpha]
+  dof: [vx, vy, vz, wz]
+  gain: 0.2
+  interaction: desired
+  max_iterations: 3000  # lambda = 0.2 is slow: |e| falls by e^-0.2 per simulated second
+  tolerance: 1.0e-6
+# In B1 the lighting of the desired image differs from the run's, and part of the texture is
+# occluded at the start. Both come with issue 5 (teach_lighting and static_occlusion); until then
+# this scenario runs unperturbed.
+perturbations: {}

@@ -1,0 +1,199 @@
+// SIGINT and SIGTERM during a run and during a campaign (issue 9): the child pmvs exits on its
+// own, a run leaves summary.json with status "interrupted" and a log.csv of complete rows, and a
+// campaign leaves a results.csv without a torn row that --resume completes without duplicates.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "test_support.h"
+
+namespace pmvs {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+pid_t Spawn(const std::vector<std::string>& args, const std::string& log_path) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, 1);
+    dup2(fd, 2);
+    const std::string exe = test::PmvsBinary();
+    std::vector<char*> argv{const_cast<char*>(exe.c_str())};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(exe.c_str(), argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// Waits up to `limit` for the child; kills it (and fails) if it does not exit by itself.
+int WaitExit(pid_t pid, std::chrono::seconds limit) {
+  const auto until = std::chrono::steady_clock::now() + limit;
+  int status = 0;
+  while (waitpid(pid, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() > until) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      ADD_FAILURE() << "pmvs did not exit within " << limit.count() << " s of the signal";
+      return -1;
+    }
+    std::this_thread::sleep_for(20ms);
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+int Lines(const std::string& path) {
+  const std::string t = Slurp(path);
+  int n = 0;
+  for (char c : t) n += c == '\n';
+  return n;
+}
+
+// Waits until `path` has at least `lines` complete lines (the child is running its loop).
+bool WaitLines(const std::string& path, int lines, std::chrono::seconds limit) {
+  const auto until = std::chrono::steady_clock::now() + limit;
+  while (std::chrono::steady_clock::now() < until) {
+    if (Lines(path) >= lines) return true;
+    std::this_thread::sleep_for(20ms);
+  }
+  return false;
+}
+
+size_t CellCount(const std::string& line) {
+  size_t n = 1;
+  bool quoted = false;
+  for (char c : line) {
+    if (c == '"') quoted = !quoted;
+    if (c == ',' && !quoted) ++n;
+  }
+  return n;
+}
+
+// Every line has the header's cell count and the file ends with a newline; returns data rows.
+int ExpectCompleteRows(const std::string& path) {
+  const std::string text = Slurp(path);
+  EXPECT_FALSE(text.empty()) << path;
+  if (text.empty()) return 0;
+  EXPECT_EQ(text.back(), '\n') << path << ": torn last row";
+  std::istringstream in(text);
+  std::string header;
+  std::getline(in, header);
+  int rows = 0;
+  for (std::string line; std::getline(in, line); ++rows)
+    EXPECT_EQ(CellCount(line), CellCount(header)) << path << ": " << line;
+  return rows;
+}
+
+class RunSignal : public ::testing::TestWithParam<int> {};
+
+TEST_P(RunSignal, LeavesInterruptedSummaryAndValidLog) {
+  const int sig = GetParam();
+  const std::string dir = test::ScratchDir("interrupt_run");
+  // Never converges on its own: a tiny tolerance and 100000 frames.
+  const pid_t pid = Spawn({"run", "--quiet", "--no-frames", "--out", dir + "/run", "--set",
+                           "camera.width=320", "--set", "camera.height=240", "--set",
+                           "servo.max_iterations=100000", "--set", "servo.tolerance=1e-300"},
+                          dir + "/output.txt");
+  // The handlers are installed before log.csv is created: wait for a few rows, then ~1 s.
+  ASSERT_TRUE(WaitLines(dir + "/run/log.csv", 3, 60s)) << Slurp(dir + "/output.txt");
+  std::this_thread::sleep_for(1s);
+  ASSERT_EQ(kill(pid, sig), 0);
+  const int rc = WaitExit(pid, 30s);
+  EXPECT_EQ(rc, 1) << Slurp(dir + "/output.txt");  // interrupted is not converged: exit 1
+  ASSERT_TRUE(fs::exists(dir + "/run/summary.json")) << Slurp(dir + "/output.txt");
+  const auto s = nlohmann::json::parse(Slurp(dir + "/run/summary.json"));
+  EXPECT_EQ(s["status"], "interrupted");
+  EXPECT_EQ(s["message"], "interrupted by a signal");
+  const int rows = ExpectCompleteRows(dir + "/run/log.csv");
+  EXPECT_EQ(rows, s["iterations"].get<int>() + 1);
+  EXPECT_GT(rows, 3);
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Signals, RunSignal, ::testing::Values(SIGINT, SIGTERM),
+                         [](const ::testing::TestParamInfo<int>& i) {
+                           return std::string(i.param == SIGINT ? "SIGINT" : "SIGTERM");
+                         });
+
+std::set<int> RunIds(const std::string& results) {
+  std::set<int> ids;
+  std::istringstream in(Slurp(results));
+  std::string line;
+  std::getline(in, line);
+  for (; std::getline(in, line);) {
+    const int id = std::stoi(line.substr(0, line.find(',')));
+    EXPECT_TRUE(ids.insert(id).second) << "run " << id << " twice in " << results;
+  }
+  return ids;
+}
+
+class CampaignSignal : public ::testing::TestWithParam<int> {};
+
+TEST_P(CampaignSignal, NoTornRowAndResumeCompletes) {
+  const int sig = GetParam();
+  const std::string dir = test::ScratchDir("interrupt_campaign");
+  const std::string yaml = dir + "/small.yaml";
+  std::ofstream(yaml) << "name: small\n"
+                         "base: scenarios/paper_sim_6dof.yaml\n"
+                         "set: [texture=textures/natural.png, camera.width=160, camera.height=120]\n"
+                         "sampler: {kind: random, shells: 4, per_shell: 2, seed: 7,\n"
+                         "          translation_m: [0.005, 0.03], rotation_deg: [1, 5]}\n"
+                         "laws: [moments]\n"
+                         "max_iterations: 60\n"
+                         "success: {translation_mm: 1.0, rotation_deg: 0.1}\n";
+  const std::string out = dir + "/out";
+  const pid_t pid = Spawn({"campaign", yaml, "--out", out, "--jobs", "2", "--no-plot", "--quiet"},
+                          dir + "/output.txt");
+  // Signal once the first run has finished (a header and one row), while others are running.
+  ASSERT_TRUE(WaitLines(out + "/results.csv", 2, 120s)) << Slurp(dir + "/output.txt");
+  ASSERT_EQ(kill(pid, sig), 0);
+  const int rc = WaitExit(pid, 60s);
+  EXPECT_EQ(rc, 1) << Slurp(dir + "/output.txt");
+  EXPECT_NE(Slurp(dir + "/output.txt").find("interrupted; --resume continues it"), std::string::npos);
+  const int before = ExpectCompleteRows(out + "/results.csv");
+  EXPECT_GE(before, 1);
+  const std::set<int> first = RunIds(out + "/results.csv");
+
+  const pid_t again = Spawn({"campaign", yaml, "--out", out, "--jobs", "2", "--no-plot", "--quiet",
+                             "--resume"},
+                            dir + "/resume.txt");
+  const int rc2 = WaitExit(again, 300s);
+  EXPECT_TRUE(rc2 == 0 || rc2 == 1) << Slurp(dir + "/resume.txt");
+  const int after = ExpectCompleteRows(out + "/results.csv");
+  EXPECT_EQ(after, 8) << Slurp(dir + "/resume.txt");
+  const std::set<int> all = RunIds(out + "/results.csv");
+  EXPECT_EQ(all.size(), 8u);
+  for (int id : first) EXPECT_TRUE(all.count(id)) << "run " << id << " lost by --resume";
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Signals, CampaignSignal, ::testing::Values(SIGINT, SIGTERM),
+                         [](const ::testing::TestParamInfo<int>& i) {
+                           return std::string(i.param == SIGINT ? "SIGINT" : "SIGTERM");
+                         });
+
+}  // namespace
+}  // namespace pmvs

@@ -1,0 +1,147 @@
+// The bad-input catalogue (tests/bad_inputs/cases.txt, issue 9): every case runs the real pmvs
+// binary and must end with exit code 2, exactly one line on stderr ("pmvs: error: ...") that
+// contains the expected text (naming the file, key or value), and no summary.json in the output
+// folder. docs/reliability.md, "Errors and statuses".
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "test_support.h"
+
+namespace pmvs {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Case {
+  std::string name, args, expected;
+  int line = 0;
+};
+
+std::string Trim(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t\r");
+  return a == std::string::npos ? "" : s.substr(a, b - a + 1);
+}
+
+std::vector<Case> LoadCases() {
+  std::vector<Case> cases;
+  std::ifstream in(test::SourcePath("tests/bad_inputs/cases.txt"));
+  int n = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++n;
+    if (Trim(line).empty() || Trim(line)[0] == '#') continue;
+    const auto p1 = line.find('|'), p2 = line.find('|', p1 + 1);
+    Case c;
+    c.line = n;
+    if (p1 == std::string::npos || p2 == std::string::npos) {
+      c.name = "malformed_line_" + std::to_string(n);  // fails in the test body
+    } else {
+      c.name = Trim(line.substr(0, p1));
+      c.args = Trim(line.substr(p1 + 1, p2 - p1 - 1));
+      c.expected = Trim(line.substr(p2 + 1));
+    }
+    cases.push_back(c);
+  }
+  return cases;
+}
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void ReplaceAll(std::string* s, const std::string& from, const std::string& to) {
+  for (size_t at = 0; (at = s->find(from, at)) != std::string::npos; at += to.size())
+    s->replace(at, from.size(), to);
+}
+
+// Runs pmvs with argv and extra environment variables; stdout and stderr go to files. Returns the
+// exit code, or 128 + signal when it died of one.
+int RunPmvs(const std::vector<std::string>& args, const std::vector<std::string>& env,
+            const std::string& out_path, const std::string& err_path) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int out = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(out, 1);
+    dup2(err, 2);
+    for (const std::string& e : env) putenv(const_cast<char*>(e.c_str()));
+    std::vector<char*> argv;
+    const std::string exe = test::PmvsBinary();
+    argv.push_back(const_cast<char*>(exe.c_str()));
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(exe.c_str(), argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+class BadInput : public ::testing::TestWithParam<Case> {};
+
+TEST_P(BadInput, ExitsTwoWithOneLine) {
+  const Case& c = GetParam();
+  ASSERT_FALSE(c.args.empty()) << "cases.txt line " << c.line << ": expected name | args | text";
+  ASSERT_FALSE(c.expected.empty()) << "cases.txt line " << c.line;
+  const std::string scratch = test::ScratchDir("bad_" + c.name);
+  const std::string out_dir = scratch + "/out";
+  fs::create_directories(out_dir);
+  std::string args = c.args;
+  ReplaceAll(&args, "@", test::SourcePath("tests/bad_inputs/"));
+  ReplaceAll(&args, "$SRC", test::SourcePath(""));
+  ReplaceAll(&args, "$OUT", out_dir);
+  std::vector<std::string> argv, env;
+  std::istringstream words(args);
+  for (std::string w; words >> w;) {
+    if (argv.empty() && w.rfind("env:", 0) == 0) {
+      env.push_back(w.substr(4));
+    } else {
+      argv.push_back(w);
+    }
+  }
+  const std::string out = scratch + "/stdout.txt", err = scratch + "/stderr.txt";
+  const int rc = RunPmvs(argv, env, out, err);
+  const std::string text = Slurp(err);
+  SCOPED_TRACE("pmvs " + args + "\nstderr: " + text + "stdout: " + Slurp(out).substr(0, 400));
+  EXPECT_EQ(rc, 2);
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n');
+  EXPECT_EQ(text.find('\n'), text.size() - 1) << "stderr must be exactly one line";
+  EXPECT_EQ(text.rfind("pmvs: error: ", 0), 0u);
+  EXPECT_NE(text.find(c.expected), std::string::npos) << "expected text: " << c.expected;
+  EXPECT_FALSE(fs::exists(out_dir + "/summary.json"));
+  fs::remove_all(scratch);
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalogue, BadInput, ::testing::ValuesIn(LoadCases()),
+                         [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
+
+TEST(BadInputCatalogue, HasAtLeast25Cases) { EXPECT_GE(LoadCases().size(), 25u); }
+
+// An old summary.json is removed before the run is checked: a failed run never leaves a stale one.
+TEST(BadInputCatalogue, StaleSummaryIsRemovedOnFailure) {
+  const std::string scratch = test::ScratchDir("bad_stale");
+  std::ofstream(scratch + "/summary.json") << "{\"status\": \"converged\"}\n";
+  const int rc = RunPmvs({"run", test::SourcePath("tests/bad_inputs/no_camera_scene.yaml"), "--out",
+                          scratch, "--quiet"},
+                         {}, scratch + "/o.txt", scratch + "/e.txt");
+  EXPECT_EQ(rc, 2);
+  EXPECT_FALSE(fs::exists(scratch + "/summary.json"));
+  fs::remove_all(scratch);
+}
+
+}  // namespace
+}  // namespace pmvs
