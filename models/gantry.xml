@@ -12,14 +12,21 @@
     <flag contact="disable"/>
   </option>
 
+  <!-- Partly emissive, so that the external "overview" camera shows the robot although the lights
+       shine down onto the target; no robot part is ever in the servo camera's view. -->
+  <asset>
+    <material name="frame_mat" rgba="0.55 0.57 0.6 1" emission="0.6" specular="0"/>
+    <material name="wrist_mat" rgba="0.9 0.45 0.1 1" emission="0.6" specular="0"/>
+  </asset>
+
   <default>
     <default class="frame">
-      <geom type="box" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1"/>
+      <geom type="box" contype="0" conaffinity="0" material="frame_mat"/>
     </default>
     <default class="wrist">
       <!-- Armature stands for the reflected rotor inertia; it also keeps kv*dt/M small for Euler. -->
       <joint type="hinge" armature="0.05" damping="0"/>
-      <geom contype="0" conaffinity="0" rgba="0.9 0.45 0.1 1"/>
+      <geom contype="0" conaffinity="0" material="wrist_mat"/>
     </default>
   </default>
 

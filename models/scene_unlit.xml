@@ -64,6 +64,6 @@
       <geom name="occluder3" type="box" size="0.05 0.05 0.05" rgba="0.5 0.5 0.5 1" contype="0"
             conaffinity="0" mass="0"/>
     </body>
-    <camera name="overview" pos="3.4 -3.4 2.8" xyaxes="0.7071 0.7071 0 -0.2357 0.2357 0.9428" fovy="50"/>
+    <camera name="overview" pos="4.5 -2.5 3.0" xyaxes="0.4856 0.8742 0 -0.3567 0.1981 0.9127" fovy="60"/>
   </worldbody>
 </mujoco>
