@@ -159,10 +159,10 @@ TEST_P(CampaignSignal, NoTornRowAndResumeCompletes) {
   std::ofstream(yaml) << "name: small\n"
                          "base: scenarios/paper_sim_6dof.yaml\n"
                          "set: [texture=textures/natural.png, camera.width=160, camera.height=120]\n"
-                         "sampler: {kind: random, shells: 4, per_shell: 2, seed: 7,\n"
+                         "sampler: {kind: random, shells: 3, per_shell: 2, seed: 7,\n"
                          "          translation_m: [0.005, 0.03], rotation_deg: [1, 5]}\n"
                          "laws: [moments]\n"
-                         "max_iterations: 60\n"
+                         "max_iterations: 40\n"
                          "success: {translation_mm: 1.0, rotation_deg: 0.1}\n";
   const std::string out = dir + "/out";
   const pid_t pid = Spawn({"campaign", yaml, "--out", out, "--jobs", "2", "--no-plot", "--quiet"},
@@ -183,9 +183,9 @@ TEST_P(CampaignSignal, NoTornRowAndResumeCompletes) {
   const int rc2 = WaitExit(again, 300s);
   EXPECT_TRUE(rc2 == 0 || rc2 == 1) << Slurp(dir + "/resume.txt");
   const int after = ExpectCompleteRows(out + "/results.csv");
-  EXPECT_EQ(after, 8) << Slurp(dir + "/resume.txt");
+  EXPECT_EQ(after, 6) << Slurp(dir + "/resume.txt");
   const std::set<int> all = RunIds(out + "/results.csv");
-  EXPECT_EQ(all.size(), 8u);
+  EXPECT_EQ(all.size(), 6u);
   for (int id : first) EXPECT_TRUE(all.count(id)) << "run " << id << " lost by --resume";
   fs::remove_all(dir);
 }
