@@ -68,9 +68,12 @@ struct BorderConfig {
   int margin_px = 2;
 };
 
-// Weighted photometric moments: intensities weighted by exp(-K (x^2 + y^2)).
+// Weighted photometric moments (law weighted_moments): intensities weighted by w = exp(-K r^4),
+// r^2 = x^2 + y^2 in normalised coordinates. K = 0 means automatic: K = ln(1e5) / r_in^4, with
+// r_in the distance from the principal point to the nearest image edge, so w <= 1e-5 on the
+// whole border (docs/weighted_moments.md).
 struct WeightedConfig {
-  double K = 10.0;
+  double K = 0.0;
 };
 
 struct ServoConfig {
