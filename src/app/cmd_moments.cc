@@ -56,7 +56,9 @@ int RunMoments(const MomentsArgs& a) {
     }
   for (size_t i = 0; i < kFeatures.size(); ++i) {
     features[kFeatures[i]] = f.s(i);
-    interaction.push_back(std::vector<double>(f.L.row(i).data(), f.L.row(i).data() + 6));
+    std::vector<double> row(6);
+    for (int k = 0; k < 6; ++k) row[k] = f.L(i, k);  // L is column-major: copy entry by entry
+    interaction.push_back(row);
   }
   out["image"] = a.image;
   out["intrinsics"] = {{"fx", a.fx}, {"fy", a.fy}, {"cx", a.cx}, {"cy", a.cy}};
