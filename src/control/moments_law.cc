@@ -1,116 +1,26 @@
 // The paper's law: photometric-moment features s = (xn, yn, an, sx, sy, alpha) (eq. 30, or any
-// subset), v = -lambda pinv(L) (s - s*) (eq. 35). L is taken at the desired pose by default (the
-// paper's L_s*), at the current pose (with the simulator's true plane), or as their mean.
-#include <algorithm>
-#include <cmath>
-#include <vector>
-
-#include "control/servo_law.h"
-#include "control/twist_solver.h"
-#include "core/error.h"
-#include "features/feature.h"
-#include "moments/moments.h"
+// subset), v = -lambda pinv(L) (s - s*) (eq. 35), on the plain moments of eq. (1), whose L
+// (eq. 29) assumes a constant image border. The law itself is control/moment_feature_law.cc.
+#include "control/moment_feature_law.h"
 
 namespace pmvs {
 namespace {
 
-// servo.intensity_compensation: the 90th percentile of the pixels brighter than the background
-// (> 8 gray levels), a robust measure of the target's brightness; 0 when there are none.
-double TargetPercentile90(const GrayImage& I) {
-  std::vector<float> v;
-  v.reserve(I.size());
-  const float* p = I.data();
-  for (Eigen::Index i = 0; i < I.size(); ++i) {
-    if (p[i] > 8.0f) v.push_back(p[i]);
-  }
-  if (v.empty()) return 0;
-  auto nth = v.begin() + static_cast<std::ptrdiff_t>(0.9 * (v.size() - 1));
-  std::nth_element(v.begin(), nth, v.end());
-  return *nth;
-}
-
-class MomentsLaw : public ServoLaw {
+class MomentsLaw : public MomentFeatureLaw {
  public:
-  explicit MomentsLaw(const ServoConfig& c) : config_(c), mask_(DofMask(c.dof)) {
-    for (const std::string& f : c.features) FindFeature(f);  // unknown names fail early
-    if (c.interaction != "desired" && c.interaction != "current" && c.interaction != "mean") {
-      throw InputError("servo.interaction: '" + c.interaction +
-                       "' is not one of desired, current, mean");
-    }
-  }
+  using MomentFeatureLaw::MomentFeatureLaw;
 
-  void Teach(const GrayImage& desired, const Intrinsics& k, const Plane& plane) override {
-    zstar_ = 1 / plane.C;  // the desired plane is parallel: C = 1/Z*
-    const Moments m = ComputeMoments(desired, k, MomentOpts());
-    if (config_.intensity_compensation) p90_star_ = TargetPercentile90(desired);
-    if (!(m(0, 0) > 0)) throw MathError("the desired image has no intensity (m00 = 0)");
-    area_star_ = m(0, 0);
-    s_star_ = StackFeatures(config_.features, MakeFeatureInput(m, plane, zstar_, area_star_));
-  }
-
-  ServoCommand Step(const ServoFrame& f) override {
-    ServoCommand out;
-    out.tolerance = config_.tolerance;
-    // Optional global-gain compensation: scale the image so its target brightness matches I*'s.
-    GrayImage scaled;
-    const GrayImage* image = f.image;
-    if (config_.intensity_compensation) {
-      const double p90 = TargetPercentile90(*f.image);
-      if (p90 > 0 && p90_star_ > 0) {
-        scaled = *f.image * static_cast<float>(p90_star_ / p90);
-        image = &scaled;
-      }
-    }
-    const Moments m = ComputeMoments(*image, f.k, MomentOpts());
-    out.m00 = m(0, 0);
-    out.s_star = s_star_.s;
-    if (!(m(0, 0) >= config_.lost_m00_fraction * area_star_)) {
-      out.status = LawStatus::kTargetLost;
-      out.message = "m00 = " + std::to_string(m(0, 0)) + " < " +
-                    std::to_string(config_.lost_m00_fraction) + " m00*";
-      return out;
-    }
-    const bool need_current = config_.interaction != "desired";
-    const Plane plane = need_current && f.true_plane ? *f.true_plane : Plane{0, 0, 1 / zstar_};
-    const FeatureVector s =
-        StackFeatures(config_.features, MakeFeatureInput(m, plane, zstar_, area_star_));
-    out.s = s.s;
-    out.e = FeatureError(s, s_star_);
-    out.error_norm = out.e.norm();
-    Eigen::MatrixXd L = s_star_.L;
-    if (config_.interaction == "current") L = s.L;
-    if (config_.interaction == "mean") L = 0.5 * (s.L + s_star_.L);
-    if (!out.e.allFinite() || !L.allFinite()) {
-      out.status = LawStatus::kNonFinite;
-      out.message = "non-finite features or interaction matrix";
-      return out;
-    }
-    const TwistSolution sol =
-        SolveTwist(L, out.e, mask_, ServoGain(config_, out.error_norm));
-    out.condition = sol.condition;
-    if (sol.singular) {
-      out.status = LawStatus::kSingular;
-      out.message = "interaction matrix singular (condition " + std::to_string(sol.condition) + ")";
-      return out;
-    }
-    out.v = sol.v;
-    out.phase = "moments";
-    return out;
-  }
-
-  std::vector<std::string> FeatureNames() const override { return config_.features; }
-
- private:
-  static MomentOptions MomentOpts() {
+ protected:
+  Moments ImageMoments(const GrayImage& image, const Intrinsics& k) const override {
     MomentOptions o;  // I / 255, dA = 1 / (fx fy): m00 is an area on the normalised plane
     o.order = kFeatureMomentOrder;
-    return o;
+    return ComputeMoments(image, k, o);
   }
-
-  ServoConfig config_;
-  std::array<bool, 6> mask_;
-  double zstar_ = 1, area_star_ = 0, p90_star_ = 0;
-  FeatureVector s_star_;
+  FeatureInput Jets(const Moments& m, const Plane& plane, double zstar,
+                    double area_star) const override {
+    return MakeFeatureInput(m, plane, zstar, area_star);
+  }
+  std::string Phase() const override { return "moments"; }
 };
 
 }  // namespace

@@ -1,0 +1,91 @@
+#include "control/moment_feature_law.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "control/twist_solver.h"
+#include "core/error.h"
+
+namespace pmvs {
+
+double TargetPercentile90(const GrayImage& I) {
+  std::vector<float> v;
+  v.reserve(I.size());
+  const float* p = I.data();
+  for (Eigen::Index i = 0; i < I.size(); ++i) {
+    if (p[i] > 8.0f) v.push_back(p[i]);
+  }
+  if (v.empty()) return 0;
+  auto nth = v.begin() + static_cast<std::ptrdiff_t>(0.9 * (v.size() - 1));
+  std::nth_element(v.begin(), nth, v.end());
+  return *nth;
+}
+
+MomentFeatureLaw::MomentFeatureLaw(const ServoConfig& c) : config_(c), mask_(DofMask(c.dof)) {
+  for (const std::string& f : c.features) FindFeature(f);  // unknown names fail early
+  if (c.interaction != "desired" && c.interaction != "current" && c.interaction != "mean") {
+    throw InputError("servo.interaction: '" + c.interaction +
+                     "' is not one of desired, current, mean");
+  }
+}
+
+void MomentFeatureLaw::Teach(const GrayImage& desired, const Intrinsics& k, const Plane& plane) {
+  zstar_ = 1 / plane.C;  // the desired plane is parallel: C = 1/Z*
+  Configure(desired, k);
+  const Moments m = ImageMoments(desired, k);
+  if (config_.intensity_compensation) p90_star_ = TargetPercentile90(desired);
+  if (!(m(0, 0) > 0)) throw MathError("the desired image has no intensity (m00 = 0)");
+  area_star_ = m(0, 0);
+  s_star_ = StackFeatures(config_.features, Jets(m, plane, zstar_, area_star_));
+}
+
+ServoCommand MomentFeatureLaw::Step(const ServoFrame& f) {
+  ServoCommand out;
+  out.tolerance = config_.tolerance;
+  // Optional global-gain compensation: scale the image so its target brightness matches I*'s.
+  GrayImage scaled;
+  const GrayImage* image = f.image;
+  if (config_.intensity_compensation) {
+    const double p90 = TargetPercentile90(*f.image);
+    if (p90 > 0 && p90_star_ > 0) {
+      scaled = *f.image * static_cast<float>(p90_star_ / p90);
+      image = &scaled;
+    }
+  }
+  const Moments m = ImageMoments(*image, f.k);
+  out.m00 = m(0, 0);
+  out.s_star = s_star_.s;
+  if (!(m(0, 0) >= config_.lost_m00_fraction * area_star_)) {
+    out.status = LawStatus::kTargetLost;
+    out.message = "m00 = " + std::to_string(m(0, 0)) + " < " +
+                  std::to_string(config_.lost_m00_fraction) + " m00*";
+    return out;
+  }
+  const bool need_current = config_.interaction != "desired";
+  const Plane plane = need_current && f.true_plane ? *f.true_plane : Plane{0, 0, 1 / zstar_};
+  const FeatureVector s = StackFeatures(config_.features, Jets(m, plane, zstar_, area_star_));
+  out.s = s.s;
+  out.e = FeatureError(s, s_star_);
+  out.error_norm = out.e.norm();
+  Eigen::MatrixXd L = s_star_.L;
+  if (config_.interaction == "current") L = s.L;
+  if (config_.interaction == "mean") L = 0.5 * (s.L + s_star_.L);
+  if (!out.e.allFinite() || !L.allFinite()) {
+    out.status = LawStatus::kNonFinite;
+    out.message = "non-finite features or interaction matrix";
+    return out;
+  }
+  const TwistSolution sol = SolveTwist(L, out.e, mask_, ServoGain(config_, out.error_norm));
+  out.condition = sol.condition;
+  if (sol.singular) {
+    out.status = LawStatus::kSingular;
+    out.message = "interaction matrix singular (condition " + std::to_string(sol.condition) + ")";
+    return out;
+  }
+  out.v = sol.v;
+  out.phase = Phase();
+  return out;
+}
+
+}  // namespace pmvs

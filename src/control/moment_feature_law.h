@@ -1,0 +1,45 @@
+// What the moment laws share (moments_law.cc, weighted_moments_law.cc): features s from moment
+// jets, s* from the taught image, v = -lambda pinv(L) (s - s*) (eq. 35) with L at the desired pose
+// (the paper's L_s*), at the current one (the simulator's true plane) or their mean; the optional
+// global-gain compensation; target lost when m00 < lost_m00_fraction m00*. A subclass says only
+// which moments and which jets.
+#pragma once
+#include <array>
+#include <string>
+
+#include "control/servo_law.h"
+#include "features/feature.h"
+#include "moments/moments.h"
+
+namespace pmvs {
+
+class MomentFeatureLaw : public ServoLaw {
+ public:
+  explicit MomentFeatureLaw(const ServoConfig& c);
+  void Teach(const GrayImage& desired, const Intrinsics& k, const Plane& plane) final;
+  ServoCommand Step(const ServoFrame& f) final;
+  std::vector<std::string> FeatureNames() const final { return config_.features; }
+
+ protected:
+  // Called once at teach time, before any moments (e.g. to size a weight to the image).
+  virtual void Configure(const GrayImage& desired, const Intrinsics& k) {}
+  virtual Moments ImageMoments(const GrayImage& image, const Intrinsics& k) const = 0;
+  virtual FeatureInput Jets(const Moments& m, const Plane& plane, double zstar,
+                            double area_star) const = 0;
+  virtual std::string Phase() const = 0;
+
+  const ServoConfig& config() const { return config_; }
+  double area_star() const { return area_star_; }
+
+ private:
+  ServoConfig config_;
+  std::array<bool, 6> mask_;
+  double zstar_ = 1, area_star_ = 0, p90_star_ = 0;
+  FeatureVector s_star_;
+};
+
+// servo.intensity_compensation: the 90th percentile of the pixels brighter than the background
+// (> 8 gray levels), a robust measure of the target's brightness; 0 when there are none.
+double TargetPercentile90(const GrayImage& I);
+
+}  // namespace pmvs
