@@ -73,6 +73,8 @@ target_compile_definitions(pmvs_sim PUBLIC PMVS_SOURCE_DIR="${CMAKE_CURRENT_SOUR
 pmvs_sources(PMVS_APP_SRC app)
 add_executable(pmvs ${PMVS_APP_SRC})
 target_link_libraries(pmvs PRIVATE pmvs_sim CLI11::CLI11)
+# Command-line parsing needs no -O3, and CLI11 is slow to compile.
+target_compile_options(pmvs PRIVATE -O1)
 
 if(PMVS_BUILD_TESTS)
   enable_testing()

@@ -13,6 +13,8 @@ function(pmvs_add_tests dir labels libs needs_cli)
     add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cc)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
     target_link_libraries(${name} PRIVATE ${libs} GTest::gtest GTest::gtest_main)
+    # The heavy computing is in the libraries (-O3); tests compile faster at -O1 (CI on 2 cores).
+    target_compile_options(${name} PRIVATE -O1)
     target_compile_definitions(${name} PRIVATE PMVS_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       PMVS_BINARY="$<TARGET_FILE:pmvs>")
     if(needs_cli)
