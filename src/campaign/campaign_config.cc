@@ -192,15 +192,7 @@ CampaignConfig ParseCampaign(const std::string& yaml_text, const std::string& so
                              const std::vector<std::string>& sets) {
   fs::path dir = fs::path(source_name).parent_path();
   if (dir.empty()) dir = ".";
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(source_name + ":" + std::to_string(e.mark.line + 1) + ":" +
-                     std::to_string(e.mark.column + 1) + ": malformed YAML: " + e.msg);
-  } catch (const YAML::Exception& e) {
-    throw InputError(source_name + ": malformed YAML: " + e.msg);
-  }
+  const YAML::Node root = scenario_yaml::LoadYamlText(yaml_text, source_name);
   try {
     return ParseTree(root, source_name, dir, sets);
   } catch (const YAML::Exception& e) {

@@ -285,4 +285,15 @@ void MapReader::Finish() const {
   }
 }
 
+YAML::Node LoadYamlText(const std::string& yaml_text, const std::string& source_name) {
+  try {
+    return YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(source_name + ":" + std::to_string(e.mark.line + 1) + ":" +
+                     std::to_string(e.mark.column + 1) + ": malformed YAML: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source_name + ": malformed YAML: " + e.msg);
+  }
+}
+
 }  // namespace pmvs::scenario_yaml

@@ -86,4 +86,7 @@ class MapReader {
 std::vector<YAML::Node> ReadSequence(const Context& ctx, const YAML::Node& node,
                                      const std::string& path);
 
+// Parses YAML text; malformed YAML is an InputError "source:line:col: malformed YAML: ...".
+YAML::Node LoadYamlText(const std::string& yaml_text, const std::string& source_name);
+
 }  // namespace pmvs::scenario_yaml
