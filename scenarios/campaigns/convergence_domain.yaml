@@ -1,12 +1,14 @@
 # Convergence domain of the servo laws: the paper's 6-DOF set-up (natural texture) started from
 # 100 random poses in each of 5 shells of growing |dT| and |dR|, for every law. 5 x 100 x 4 = 2000
-# runs, about 3 CPU-hours at 640x480: shard it (scripts/campaign.sbatch) or run it with --jobs.
-# docs/campaigns.md has a reduced version's results and the commands.
+# runs at 320x240 (about 1.5 CPU-hours here; drop the two camera keys for 640x480, about 3 CPU-hours):
+# shard it (scripts/campaign.sbatch) or run it with --jobs. docs/campaigns.md has its results.
 name: convergence_domain
 description: "success rate of moments, luminance, hybrid and weighted_moments vs initial displacement"
 base: scenarios/paper_sim_6dof.yaml
 set:
   - texture=textures/natural.png
+  - camera.width=320
+  - camera.height=240
 sampler:
   kind: random
   shells: 5
