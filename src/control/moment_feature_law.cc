@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "control/twist_solver.h"
+#include "core/dark_background.h"
 #include "core/error.h"
 
 namespace pmvs {
@@ -30,8 +31,10 @@ MomentFeatureLaw::MomentFeatureLaw(const ServoConfig& c) : config_(c), mask_(Dof
   }
 }
 
-void MomentFeatureLaw::Teach(const GrayImage& desired, const Intrinsics& k, const Plane& plane) {
+void MomentFeatureLaw::Teach(const GrayImage& taught, const Intrinsics& k, const Plane& plane) {
   zstar_ = 1 / plane.C;  // the desired plane is parallel: C = 1/Z*
+  const GrayImage desired =
+      config_.black_level > 0 ? MaskDarkBackground(taught, config_.black_level) : taught;
   Configure(desired, k);
   const Moments m = ImageMoments(desired, k);
   if (config_.intensity_compensation) p90_star_ = TargetPercentile90(desired);
@@ -43,13 +46,18 @@ void MomentFeatureLaw::Teach(const GrayImage& desired, const Intrinsics& k, cons
 ServoCommand MomentFeatureLaw::Step(const ServoFrame& f) {
   ServoCommand out;
   out.tolerance = config_.tolerance;
-  // Optional global-gain compensation: scale the image so its target brightness matches I*'s.
-  GrayImage scaled;
+  // Optional black level, then global-gain compensation: scale the image so its target
+  // brightness matches I*'s.
+  GrayImage dark, scaled;
   const GrayImage* image = f.image;
+  if (config_.black_level > 0) {
+    dark = MaskDarkBackground(*image, config_.black_level);
+    image = &dark;
+  }
   if (config_.intensity_compensation) {
-    const double p90 = TargetPercentile90(*f.image);
+    const double p90 = TargetPercentile90(*image);
     if (p90 > 0 && p90_star_ > 0) {
-      scaled = *f.image * static_cast<float>(p90_star_ / p90);
+      scaled = *image * static_cast<float>(p90_star_ / p90);
       image = &scaled;
     }
   }

@@ -1,8 +1,8 @@
 // What the moment laws share (moments_law.cc, weighted_moments_law.cc): features s from moment
 // jets, s* from the taught image, v = -lambda pinv(L) (s - s*) (eq. 35) with L at the desired pose
 // (the paper's L_s*), at the current one (the simulator's true plane) or their mean; the optional
-// global-gain compensation; target lost when m00 < lost_m00_fraction m00*. A subclass says only
-// which moments and which jets.
+// black level (core/dark_background.h) and global-gain compensation; target lost when
+// m00 < lost_m00_fraction m00*. A subclass says only which moments and which jets.
 #pragma once
 #include <array>
 #include <string>

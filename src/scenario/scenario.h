@@ -95,6 +95,9 @@ struct ServoConfig {
   // Moments law: estimate a global intensity gain between the desired and current images (ratio of
   // the 90th percentiles of the non-background pixels) and divide it out before the moments.
   bool intensity_compensation = false;
+  // Moment laws: pixels whose 5 x 5 mean is at most black_level gray levels are background and set
+  // to 0 before the moments, in I* and I alike (core/dark_background.h). 0 = off.
+  double black_level = 0.0;
 };
 
 struct PhysicsConfig {

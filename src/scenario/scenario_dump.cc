@@ -116,7 +116,8 @@ json ServoJson(const ServoConfig& s) {
           {"lost_m00_fraction", s.lost_m00_fraction},
           {"divergence_frames", s.divergence_frames},
           {"weighted", {{"K", s.weighted.K}}},
-          {"intensity_compensation", s.intensity_compensation}};
+          {"intensity_compensation", s.intensity_compensation},
+          {"black_level", s.black_level}};
 }
 
 // Block-style YAML from JSON. Strings are always quoted, so a name like "true" or "1e3" reads

@@ -132,6 +132,8 @@ void ParseServo(MapReader r, ServoConfig* s) {
     w.Finish();
   }
   r.Bool("intensity_compensation", &s->intensity_compensation);
+  r.Double("black_level", &s->black_level,
+           Range{0, 255, false, true, "must be a number of gray levels in [0, 255)"});
   r.Finish();
 }
 

@@ -3,7 +3,8 @@
 //   a global lighting gain k between teach and run moves the converged camera along the optical
 //   axis only, to sqrt(k) Z* (m00 scales by k and by 1/Z^2; xg, yg and the normalised invariants do
 //   not change); occluders that leave the view before convergence leave the final error unchanged;
-//   noise of 5 gray levels still converges to within 2 mm.
+//   noise of 5 gray levels still converges to within 2 mm (with servo.black_level, the dark-background
+//   mask).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -268,18 +269,12 @@ TEST(Robustness, OccludersThatLeaveChangeNothing) {
   EXPECT_LT((o.t_mm - ref.t_mm).norm(), 0.5);
 }
 
-// Noise on every pixel enters the moments with weights x^p y^q, so the background's noise
-// dominates the third-order invariants sx, sy and alpha: the camera does not settle but jitters
-// about the goal (a random walk driven by the law). The depth, from m00, stays within 0.2 mm. At
-// 320 x 240 and lambda = 1 the jitter is 5-7 mm RMS; at 640 x 480 and lambda = 0.3 (four times the
-// pixels, a slower law) it is about 2 mm. docs/robustness.md.
-TEST(Robustness, NoiseSigma5StaysWithinAFewMm) {
-  const Outcome o = RunScenario(Load("noise_5", {"camera.width=640", "camera.height=480",
-                                                  "servo.gain=0.3", "servo.max_iterations=1200"}));
-  EXPECT_TRUE(Arrived(o.status)) << o.status;
-  EXPECT_LT(std::abs(o.t_mm(2)), 2.0);
-  // RMS pose error over the last 300 frames of log.csv.
-  std::ifstream in(o.dir + "/log.csv");
+// Pose error norms per frame (mm, deg) from a run's log.csv.
+struct PoseTrace {
+  std::vector<double> t_mm, r_deg;
+};
+PoseTrace ReadPoseTrace(const std::string& dir) {
+  std::ifstream in(dir + "/log.csv");
   std::string line;
   std::getline(in, line);
   std::vector<std::string> head;
@@ -291,23 +286,49 @@ TEST(Robustness, NoiseSigma5StaysWithinAFewMm) {
     return static_cast<int>(std::find(head.begin(), head.end(), n) - head.begin());
   };
   const int tx = col("pose_tx_mm"), rx = col("pose_rx_deg");
-  ASSERT_LT(rx, static_cast<int>(head.size()));
-  std::vector<double> t2, r2;
+  PoseTrace p;
+  if (rx + 2 >= static_cast<int>(head.size()) || tx + 2 >= static_cast<int>(head.size())) return p;
   while (std::getline(in, line)) {
     std::vector<double> v;
     std::stringstream ss(line);
     for (std::string c; std::getline(ss, c, ',');) v.push_back(std::atof(c.c_str()));
-    if (static_cast<int>(v.size()) <= rx + 2) continue;
-    t2.push_back(v[tx] * v[tx] + v[tx + 1] * v[tx + 1] + v[tx + 2] * v[tx + 2]);
-    r2.push_back(v[rx] * v[rx] + v[rx + 1] * v[rx + 1] + v[rx + 2] * v[rx + 2]);
+    if (static_cast<int>(v.size()) <= std::max(tx, rx) + 2) continue;
+    p.t_mm.push_back(std::hypot(v[tx], v[tx + 1], v[tx + 2]));
+    p.r_deg.push_back(std::hypot(v[rx], v[rx + 1], v[rx + 2]));
   }
-  ASSERT_GE(t2.size(), 300u);
-  double st = 0, sr = 0;
-  for (size_t i = t2.size() - 300; i < t2.size(); ++i) st += t2[i], sr += r2[i];
-  const double rms_t = std::sqrt(st / 300), rms_r = std::sqrt(sr / 300);
-  std::printf("  noise 5: RMS error over the last 300 frames %.2f mm, %.3f deg\n", rms_t, rms_r);
-  EXPECT_LT(rms_t, 5.0);
-  EXPECT_LT(rms_r, 0.4);
+  return p;
+}
+
+double Rms(const std::vector<double>& x, size_t from) {
+  double s = 0;
+  for (size_t i = from; i < x.size(); ++i) s += x[i] * x[i];
+  return std::sqrt(s / static_cast<double>(x.size() - from));
+}
+
+// Noise of sigma = 5 gray levels, 320 x 240, lambda = 1. The plain moments law does not settle:
+// the black background's noise enters every moment weighted by x^p y^q and dominates sx, sy and
+// alpha (about 20 mm of error). With the dark-background mask (servo.black_level = 8,
+// core/dark_background.h) the camera converges and stays within 2 mm for the whole second half of
+// the run. It never reaches the 1e-6 feature tolerance (noise), so its status is max_iterations.
+TEST(Robustness, NoiseSigma5ConvergesWithin2mmWithBlackLevel) {
+  const Outcome masked = RunScenario(Load("noise_5_black_level"));
+  const Outcome plain = RunScenario(Load("noise_5"));
+  EXPECT_TRUE(Arrived(masked.status)) << masked.status;
+  const PoseTrace m = ReadPoseTrace(masked.dir), p = ReadPoseTrace(plain.dir);
+  ASSERT_GE(m.t_mm.size(), 900u);
+  ASSERT_GE(p.t_mm.size(), 900u);
+  const size_t half = m.t_mm.size() / 2, last300 = m.t_mm.size() - 300;
+  const double max_t = *std::max_element(m.t_mm.begin() + half, m.t_mm.end());
+  const double max_r = *std::max_element(m.r_deg.begin() + half, m.r_deg.end());
+  const double rms_m = Rms(m.t_mm, last300), rms_p = Rms(p.t_mm, p.t_mm.size() - 300);
+  std::printf("  noise 5, black level 8: final %.2f mm; second half max %.2f mm, %.3f deg; "
+              "RMS of the last 300 frames %.2f mm (without the mask %.2f mm)\n",
+              masked.t_mm.norm(), max_t, max_r, rms_m, rms_p);
+  EXPECT_LT(masked.t_mm.norm(), 2.0);
+  EXPECT_LT(max_t, 2.0);
+  EXPECT_LT(max_r, 0.15);
+  // The mask is what makes the difference.
+  EXPECT_GT(rms_p, 4 * rms_m);
 }
 
 }  // namespace

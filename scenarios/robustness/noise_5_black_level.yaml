@@ -1,0 +1,33 @@
+# Robustness suite (issue 5, docs/robustness.md): Gaussian noise sigma = 5 gray levels, with the
+# dark-background mask servo.black_level (src/core/dark_background.h)
+# Base: 6 DOF from dT = [0.05, -0.04, 0.15] m, dR = [5, -5, 15] deg, natural.png, 320 x 240.
+name: rob_noise_5_black_level
+description: "Gaussian noise sigma = 5 gray levels, servo.black_level = 8"
+scene: models/scene_plane.xml
+texture: textures/natural.png
+camera:
+  width: 320
+  height: 240
+  fovy_deg: 45
+  rate_hz: 30
+target:
+  size_m: 0.4
+desired:
+  depth_m: 0.8
+  rotation_deg: 0
+initial:
+  translation_m: [0.05, -0.04, 0.15]
+  rotation_deg: [5, -5, 15]
+servo:
+  law: moments
+  features: [xn, yn, an, sx, sy, alpha]
+  dof: [vx, vy, vz, wx, wy, wz]
+  gain: 1.0
+  interaction: desired
+  max_iterations: 900
+  tolerance: 1.0e-6
+  black_level: 8
+output:
+  frame_every: 0
+perturbations:
+  sensor: {noise_sigma: 5, seed: 7}
