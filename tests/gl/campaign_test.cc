@@ -27,17 +27,10 @@ int Sh(const std::string& cmd) {
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // results.csv lines without the last cell (wall_s).
 std::vector<std::string> Rows(const std::string& dir) {
   std::vector<std::string> out;
-  std::istringstream in(Slurp(dir + "/results.csv"));
+  std::istringstream in(test::Slurp(dir + "/results.csv"));
   for (std::string line; std::getline(in, line);) out.push_back(line.substr(0, line.rfind(',')));
   return out;
 }
@@ -74,7 +67,7 @@ std::string* Campaign::yaml_ = nullptr;
 int Campaign::single_rc_ = -1;
 
 TEST_F(Campaign, SingleProcess_SixRows_SummaryAndPlot) {
-  ASSERT_EQ(single_rc_, 0) << Slurp(*dir_ + "/single.txt");
+  ASSERT_EQ(single_rc_, 0) << test::Slurp(*dir_ + "/single.txt");
   const auto rows = Rows(*dir_ + "/single");
   ASSERT_EQ(rows.size(), 7u);  // header + 6
   EXPECT_EQ(rows[0].rfind("run_id,seed,shell", 0), 0u);
@@ -82,12 +75,12 @@ TEST_F(Campaign, SingleProcess_SixRows_SummaryAndPlot) {
   for (std::size_t i = 1; i < rows.size(); ++i) {
     EXPECT_EQ(rows[i].rfind(std::to_string(i - 1) + ",", 0), 0u) << "sorted by run_id: " << rows[i];
   }
-  const std::string summary = Slurp(*dir_ + "/single/summary.json");
+  const std::string summary = test::Slurp(*dir_ + "/single/summary.json");
   EXPECT_NE(summary.find("\"wilson95\""), std::string::npos);
   EXPECT_NE(summary.find("\"success_criterion\""), std::string::npos);
   EXPECT_NE(summary.find("\"complete\": true"), std::string::npos);
   EXPECT_TRUE(fs::exists(*dir_ + "/single/success_vs_displacement.png"))
-      << Slurp(*dir_ + "/single.txt");
+      << test::Slurp(*dir_ + "/single.txt");
 }
 
 TEST_F(Campaign, ThreeShardsUnderParallel_MergeEqualsSingleProcess) {
@@ -98,14 +91,14 @@ TEST_F(Campaign, ThreeShardsUnderParallel_MergeEqualsSingleProcess) {
                "/shard{} --shard {}/3 --jobs 1 --quiet --no-plot ::: 0 1 2 > " + d +
                "/shards.txt 2>&1"),
             0)
-      << Slurp(d + "/shards.txt");
+      << test::Slurp(d + "/shards.txt");
   for (int i = 0; i < 3; ++i) EXPECT_EQ(Rows(d + "/shard" + std::to_string(i)).size(), 3u);
   ASSERT_EQ(Sh(kPmvs + " campaign-merge " + d + "/shard0 " + d + "/shard1 " + d + "/shard2 --out " +
                d + "/merged --no-plot > " + d + "/merge.txt 2>&1"),
             0)
-      << Slurp(d + "/merge.txt");
+      << test::Slurp(d + "/merge.txt");
   EXPECT_EQ(Rows(d + "/merged"), Rows(d + "/single"));
-  EXPECT_NE(Slurp(d + "/merged/summary.json").find("\"complete\": true"), std::string::npos);
+  EXPECT_NE(test::Slurp(d + "/merged/summary.json").find("\"complete\": true"), std::string::npos);
 }
 
 TEST_F(Campaign, ResumeAfterTornPartialResults_NoDuplicates) {
@@ -116,7 +109,7 @@ TEST_F(Campaign, ResumeAfterTornPartialResults_NoDuplicates) {
   // Rows 0 and 3 finished, then a torn row: what a crash mid-append would leave.
   const auto lines = [&] {
     std::vector<std::string> v;
-    std::istringstream in(Slurp(*dir_ + "/single/results.csv"));
+    std::istringstream in(test::Slurp(*dir_ + "/single/results.csv"));
     for (std::string l; std::getline(in, l);) v.push_back(l);
     return v;
   }();
@@ -127,15 +120,15 @@ TEST_F(Campaign, ResumeAfterTornPartialResults_NoDuplicates) {
   ASSERT_EQ(Sh(kPmvs + " campaign " + *yaml_ + " --out " + d + " --resume --jobs 2 --no-plot > " +
                *dir_ + "/resume.txt 2>&1"),
             0)
-      << Slurp(*dir_ + "/resume.txt");
-  EXPECT_NE(Slurp(*dir_ + "/resume.txt").find("6 runs, 2 done, 4 to run"), std::string::npos)
-      << Slurp(*dir_ + "/resume.txt");
+      << test::Slurp(*dir_ + "/resume.txt");
+  EXPECT_NE(test::Slurp(*dir_ + "/resume.txt").find("6 runs, 2 done, 4 to run"), std::string::npos)
+      << test::Slurp(*dir_ + "/resume.txt");
   EXPECT_EQ(Rows(d), Rows(*dir_ + "/single"));
   // Resuming a finished campaign runs nothing and changes nothing.
   ASSERT_EQ(Sh(kPmvs + " campaign " + *yaml_ + " --out " + d + " --resume --no-plot > " + *dir_ +
                "/resume2.txt 2>&1"),
             0);
-  EXPECT_NE(Slurp(*dir_ + "/resume2.txt").find("6 done, 0 to run"), std::string::npos);
+  EXPECT_NE(test::Slurp(*dir_ + "/resume2.txt").find("6 done, 0 to run"), std::string::npos);
   EXPECT_EQ(Rows(d), Rows(*dir_ + "/single"));
 }
 
@@ -145,7 +138,7 @@ TEST(CampaignErrors, ShardOutOfRange_ExitTwo_OneLine) {
   EXPECT_EQ(Sh(kPmvs + " campaign " + yaml + " --out " + d + "/out --shard 3/3 > " + d +
                "/err.txt 2>&1"),
             2);
-  const std::string err = Slurp(d + "/err.txt");
+  const std::string err = test::Slurp(d + "/err.txt");
   EXPECT_NE(err.find("--shard 3/3"), std::string::npos) << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   EXPECT_FALSE(fs::exists(d + "/out"));
@@ -155,7 +148,7 @@ TEST(CampaignErrors, UnknownLaw_ExitTwo_BeforeAnyRun) {
   const std::string d = test::ScratchDir("campaign_law");
   const std::string yaml = SmallCampaign(d, "[moments, no_such_law]");
   EXPECT_EQ(Sh(kPmvs + " campaign " + yaml + " --out " + d + "/out > " + d + "/err.txt 2>&1"), 2);
-  const std::string err = Slurp(d + "/err.txt");
+  const std::string err = test::Slurp(d + "/err.txt");
   EXPECT_NE(err.find("laws[1]: unknown law \"no_such_law\""), std::string::npos) << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   EXPECT_FALSE(fs::exists(d + "/out"));
@@ -167,11 +160,11 @@ TEST(CampaignErrors, UnknownKey_NamesFileAndPath) {
   EXPECT_EQ(Sh(kPmvs + " campaign " + yaml + " --out " + d + "/out --set sampler.shels=3 > " + d +
                "/err.txt 2>&1"),
             2);
-  EXPECT_NE(Slurp(d + "/err.txt").find("sampler.shels"), std::string::npos) << Slurp(d + "/err.txt");
+  EXPECT_NE(test::Slurp(d + "/err.txt").find("sampler.shels"), std::string::npos) << test::Slurp(d + "/err.txt");
   EXPECT_EQ(Sh(kPmvs + " campaign " + yaml + " --out " + d + "/out --set sampler.per_shell=0 > " +
                d + "/err2.txt 2>&1"),
             2);
-  EXPECT_NE(Slurp(d + "/err2.txt").find("sampler.per_shell"), std::string::npos);
+  EXPECT_NE(test::Slurp(d + "/err2.txt").find("sampler.per_shell"), std::string::npos);
 }
 
 }  // namespace

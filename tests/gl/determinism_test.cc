@@ -19,13 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // One short run of the default scenario at 320x240; returns log.csv's bytes.
 std::string RunLog(const std::string& dir, const std::vector<std::string>& sets) {
   std::string cmd = "\"" + test::PmvsBinary() + "\" run --quiet --no-frames --out \"" + dir +
@@ -34,9 +27,9 @@ std::string RunLog(const std::string& dir, const std::vector<std::string>& sets)
   cmd += " >\"" + dir + ".txt\" 2>&1";
   const int rc = std::system(cmd.c_str());
   EXPECT_TRUE(WIFEXITED(rc) && (WEXITSTATUS(rc) == 0 || WEXITSTATUS(rc) == 1))
-      << cmd << "\n" << Slurp(dir + ".txt");
-  const std::string log = Slurp(dir + "/log.csv");
-  EXPECT_GT(std::count(log.begin(), log.end(), '\n'), 40) << Slurp(dir + ".txt");
+      << cmd << "\n" << test::Slurp(dir + ".txt");
+  const std::string log = test::Slurp(dir + "/log.csv");
+  EXPECT_GT(std::count(log.begin(), log.end(), '\n'), 40) << test::Slurp(dir + ".txt");
   return log;
 }
 

@@ -27,61 +27,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-int RunPmvs(const std::vector<std::string>& args, const std::vector<std::string>& env,
-            const std::string& log_path) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int fd = open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, 1);
-    dup2(fd, 2);
-    for (const std::string& e : env) putenv(const_cast<char*>(e.c_str()));
-    const std::string exe = test::PmvsBinary();
-    std::vector<char*> argv{const_cast<char*>(exe.c_str())};
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(exe.c_str(), argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
-// Cells of one CSV line (the log quotes no cell that holds a comma, but handle quotes anyway).
-size_t CellCount(const std::string& line) {
-  size_t n = 1;
-  bool quoted = false;
-  for (char c : line) {
-    if (c == '"') quoted = !quoted;
-    if (c == ',' && !quoted) ++n;
-  }
-  return n;
-}
-
-// log.csv: a header and rows of the header's cell count, ending with a newline; returns the rows.
-int ExpectValidLog(const std::string& path) {
-  const std::string text = Slurp(path);
-  EXPECT_FALSE(text.empty()) << path;
-  if (text.empty()) return 0;
-  EXPECT_EQ(text.back(), '\n') << path << ": the last row is torn";
-  std::istringstream in(text);
-  std::string header;
-  std::getline(in, header);
-  const size_t cells = CellCount(header);
-  int rows = 0;
-  for (std::string line; std::getline(in, line); ++rows) {
-    EXPECT_EQ(CellCount(line), cells) << path << " row " << rows << ": " << line;
-  }
-  return rows;
-}
-
 const std::vector<std::string> kBase = {
     "run",          "--quiet",      "--no-frames", "--set", "camera.width=320", "--set",
     "camera.height=240", "--set", "initial.rotation_deg=[0,0,0]", "--set",
@@ -98,14 +43,14 @@ Fault RunFault(const std::string& tag, const std::vector<std::string>& sets) {
   std::vector<std::string> args = kBase;
   for (const std::string& s : sets) args.insert(args.end(), {"--set", s});
   args.insert(args.end(), {"--out", dir});
-  const int rc = RunPmvs(args, {}, dir + "/output.txt");
+  const int rc = test::RunPmvs(args, {}, dir + "/output.txt", dir + "/output.txt");
   Fault f;
-  EXPECT_EQ(rc, 1) << Slurp(dir + "/output.txt");  // a run that ends unconverged is exit 1
-  EXPECT_TRUE(fs::exists(dir + "/summary.json")) << Slurp(dir + "/output.txt");
+  EXPECT_EQ(rc, 1) << test::Slurp(dir + "/output.txt");  // a run that ends unconverged is exit 1
+  EXPECT_TRUE(fs::exists(dir + "/summary.json")) << test::Slurp(dir + "/output.txt");
   if (!fs::exists(dir + "/summary.json")) return f;
-  f.summary = nlohmann::json::parse(Slurp(dir + "/summary.json"));
+  f.summary = nlohmann::json::parse(test::Slurp(dir + "/summary.json"));
   f.status = f.summary.value("status", "");
-  f.rows = ExpectValidLog(dir + "/log.csv");
+  f.rows = test::ExpectCompleteCsv(dir + "/log.csv");
   // One row per frame, the stopping frame included.
   EXPECT_EQ(f.rows, f.summary["iterations"].get<int>() + 1);
   fs::remove_all(dir);
@@ -197,20 +142,20 @@ TEST(Faults, NonFiniteTwistNeverReachesTheJoints) {
 TEST(Faults, EglThatCannotStartIsExit3WithOneLine) {
   const std::string dir = test::ScratchDir("fault_egl");
   const std::string out = dir + "/output.txt";
-  const int rc = RunPmvs({"run", test::SourcePath("tests/bad_inputs/good.yaml"), "--out", dir + "/run",
+  const int rc = test::RunPmvs({"run", test::SourcePath("tests/bad_inputs/good.yaml"), "--out", dir + "/run",
                           "--quiet", "--no-frames", "--gl", "egl"},
-                         {"__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json"}, out);
-  const std::string text = Slurp(out);
+                         {"__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json"}, out, out);
+  const std::string text = test::Slurp(out);
   EXPECT_EQ(rc, 3) << text;
   EXPECT_EQ(text.find('\n'), text.size() - 1) << text;
   EXPECT_EQ(text.rfind("pmvs: setup error: EGL unavailable: ", 0), 0u) << text;
   EXPECT_NE(text.find("use --gl osmesa"), std::string::npos) << text;
   EXPECT_FALSE(fs::exists(dir + "/run/summary.json"));
 
-  const int rc2 = RunPmvs({"run", test::SourcePath("tests/bad_inputs/good.yaml"), "--out", dir + "/run",
+  const int rc2 = test::RunPmvs({"run", test::SourcePath("tests/bad_inputs/good.yaml"), "--out", dir + "/run",
                            "--quiet", "--no-frames"},
-                          {"PMVS_GL=bogus"}, out);
-  const std::string text2 = Slurp(out);
+                          {"PMVS_GL=bogus"}, out, out);
+  const std::string text2 = test::Slurp(out);
   EXPECT_EQ(rc2, 2) << text2;
   EXPECT_EQ(text2.find('\n'), text2.size() - 1) << text2;
   EXPECT_NE(text2.find("unknown GL backend 'bogus' (from PMVS_GL): use osmesa or egl"),

@@ -26,13 +26,6 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 pid_t Spawn(const std::vector<std::string>& args, const std::string& log_path) {
   const pid_t pid = fork();
   if (pid == 0) {
@@ -66,7 +59,7 @@ int WaitExit(pid_t pid, std::chrono::seconds limit) {
 }
 
 int Lines(const std::string& path) {
-  const std::string t = Slurp(path);
+  const std::string t = test::Slurp(path);
   int n = 0;
   for (char c : t) n += c == '\n';
   return n;
@@ -82,31 +75,6 @@ bool WaitLines(const std::string& path, int lines, std::chrono::seconds limit) {
   return false;
 }
 
-size_t CellCount(const std::string& line) {
-  size_t n = 1;
-  bool quoted = false;
-  for (char c : line) {
-    if (c == '"') quoted = !quoted;
-    if (c == ',' && !quoted) ++n;
-  }
-  return n;
-}
-
-// Every line has the header's cell count and the file ends with a newline; returns data rows.
-int ExpectCompleteRows(const std::string& path) {
-  const std::string text = Slurp(path);
-  EXPECT_FALSE(text.empty()) << path;
-  if (text.empty()) return 0;
-  EXPECT_EQ(text.back(), '\n') << path << ": torn last row";
-  std::istringstream in(text);
-  std::string header;
-  std::getline(in, header);
-  int rows = 0;
-  for (std::string line; std::getline(in, line); ++rows)
-    EXPECT_EQ(CellCount(line), CellCount(header)) << path << ": " << line;
-  return rows;
-}
-
 class RunSignal : public ::testing::TestWithParam<int> {};
 
 TEST_P(RunSignal, LeavesInterruptedSummaryAndValidLog) {
@@ -118,16 +86,16 @@ TEST_P(RunSignal, LeavesInterruptedSummaryAndValidLog) {
                            "servo.max_iterations=100000", "--set", "servo.tolerance=1e-300"},
                           dir + "/output.txt");
   // The handlers are installed before log.csv is created: wait for a few rows, then ~1 s.
-  ASSERT_TRUE(WaitLines(dir + "/run/log.csv", 3, 60s)) << Slurp(dir + "/output.txt");
+  ASSERT_TRUE(WaitLines(dir + "/run/log.csv", 3, 60s)) << test::Slurp(dir + "/output.txt");
   std::this_thread::sleep_for(1s);
   ASSERT_EQ(kill(pid, sig), 0);
   const int rc = WaitExit(pid, 30s);
-  EXPECT_EQ(rc, 1) << Slurp(dir + "/output.txt");  // interrupted is not converged: exit 1
-  ASSERT_TRUE(fs::exists(dir + "/run/summary.json")) << Slurp(dir + "/output.txt");
-  const auto s = nlohmann::json::parse(Slurp(dir + "/run/summary.json"));
+  EXPECT_EQ(rc, 1) << test::Slurp(dir + "/output.txt");  // interrupted is not converged: exit 1
+  ASSERT_TRUE(fs::exists(dir + "/run/summary.json")) << test::Slurp(dir + "/output.txt");
+  const auto s = nlohmann::json::parse(test::Slurp(dir + "/run/summary.json"));
   EXPECT_EQ(s["status"], "interrupted");
   EXPECT_EQ(s["message"], "interrupted by a signal");
-  const int rows = ExpectCompleteRows(dir + "/run/log.csv");
+  const int rows = test::ExpectCompleteCsv(dir + "/run/log.csv");
   EXPECT_EQ(rows, s["iterations"].get<int>() + 1);
   EXPECT_GT(rows, 3);
   fs::remove_all(dir);
@@ -140,7 +108,7 @@ INSTANTIATE_TEST_SUITE_P(Signals, RunSignal, ::testing::Values(SIGINT, SIGTERM),
 
 std::set<int> RunIds(const std::string& results) {
   std::set<int> ids;
-  std::istringstream in(Slurp(results));
+  std::istringstream in(test::Slurp(results));
   std::string line;
   std::getline(in, line);
   for (; std::getline(in, line);) {
@@ -168,12 +136,12 @@ TEST_P(CampaignSignal, NoTornRowAndResumeCompletes) {
   const pid_t pid = Spawn({"campaign", yaml, "--out", out, "--jobs", "2", "--no-plot", "--quiet"},
                           dir + "/output.txt");
   // Signal once the first run has finished (a header and one row), while others are running.
-  ASSERT_TRUE(WaitLines(out + "/results.csv", 2, 120s)) << Slurp(dir + "/output.txt");
+  ASSERT_TRUE(WaitLines(out + "/results.csv", 2, 120s)) << test::Slurp(dir + "/output.txt");
   ASSERT_EQ(kill(pid, sig), 0);
   const int rc = WaitExit(pid, 60s);
-  EXPECT_EQ(rc, 1) << Slurp(dir + "/output.txt");
-  EXPECT_NE(Slurp(dir + "/output.txt").find("interrupted; --resume continues it"), std::string::npos);
-  const int before = ExpectCompleteRows(out + "/results.csv");
+  EXPECT_EQ(rc, 1) << test::Slurp(dir + "/output.txt");
+  EXPECT_NE(test::Slurp(dir + "/output.txt").find("interrupted; --resume continues it"), std::string::npos);
+  const int before = test::ExpectCompleteCsv(out + "/results.csv");
   EXPECT_GE(before, 1);
   const std::set<int> first = RunIds(out + "/results.csv");
 
@@ -181,9 +149,9 @@ TEST_P(CampaignSignal, NoTornRowAndResumeCompletes) {
                              "--resume"},
                             dir + "/resume.txt");
   const int rc2 = WaitExit(again, 300s);
-  EXPECT_TRUE(rc2 == 0 || rc2 == 1) << Slurp(dir + "/resume.txt");
-  const int after = ExpectCompleteRows(out + "/results.csv");
-  EXPECT_EQ(after, 6) << Slurp(dir + "/resume.txt");
+  EXPECT_TRUE(rc2 == 0 || rc2 == 1) << test::Slurp(dir + "/resume.txt");
+  const int after = test::ExpectCompleteCsv(out + "/results.csv");
+  EXPECT_EQ(after, 6) << test::Slurp(dir + "/resume.txt");
   const std::set<int> all = RunIds(out + "/results.csv");
   EXPECT_EQ(all.size(), 6u);
   for (int id : first) EXPECT_TRUE(all.count(id)) << "run " << id << " lost by --resume";

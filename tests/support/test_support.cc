@@ -1,9 +1,16 @@
 #include "test_support.h"
 
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <atomic>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
-#include <unistd.h>
+
+#include <gtest/gtest.h>
 
 namespace pmvs::test {
 
@@ -22,6 +29,60 @@ std::string ScratchDir(const std::string& tag) {
 }
 
 std::string PmvsBinary() { return PMVS_BINARY; }
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int RunPmvs(const std::vector<std::string>& args, const std::vector<std::string>& env,
+            const std::string& out_path, const std::string& err_path) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int out = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int err = err_path == out_path ? out : open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(out, 1);
+    dup2(err, 2);
+    for (const std::string& e : env) putenv(const_cast<char*>(e.c_str()));
+    const std::string exe = PmvsBinary();
+    std::vector<char*> argv{const_cast<char*>(exe.c_str())};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(exe.c_str(), argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+size_t CsvCellCount(const std::string& line) {
+  size_t n = 1;
+  bool quoted = false;
+  for (char c : line) {
+    if (c == '"') quoted = !quoted;
+    if (c == ',' && !quoted) ++n;
+  }
+  return n;
+}
+
+int ExpectCompleteCsv(const std::string& path) {
+  const std::string text = Slurp(path);
+  EXPECT_FALSE(text.empty()) << path;
+  if (text.empty()) return 0;
+  EXPECT_EQ(text.back(), '\n') << path << ": the last row is torn";
+  std::istringstream in(text);
+  std::string header;
+  std::getline(in, header);
+  const size_t cells = CsvCellCount(header);
+  int rows = 0;
+  for (std::string line; std::getline(in, line); ++rows) {
+    EXPECT_EQ(CsvCellCount(line), cells) << path << " row " << rows << ": " << line;
+  }
+  return rows;
+}
 
 }  // namespace pmvs::test
 

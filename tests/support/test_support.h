@@ -1,6 +1,8 @@
 // Shared helpers for the tests: paths into the source tree and a scratch directory.
 #pragma once
+#include <cstddef>
 #include <string>
+#include <vector>
 
 namespace pmvs::test {
 
@@ -10,6 +12,17 @@ std::string SourcePath(const std::string& relative);
 std::string ScratchDir(const std::string& tag);
 // Path of the built pmvs executable.
 std::string PmvsBinary();
+// The whole file ("" when it cannot be read).
+std::string Slurp(const std::string& path);
+// Runs the pmvs executable with args and extra NAME=VALUE environment entries, stdout and stderr
+// to files (the same file when the paths are equal). Returns the exit code, or 128 + the signal.
+int RunPmvs(const std::vector<std::string>& args, const std::vector<std::string>& env,
+            const std::string& out_path, const std::string& err_path);
+// Cells of one CSV line (quoted cells may hold commas).
+size_t CsvCellCount(const std::string& line);
+// Expects a CSV file with a header, every row of the header's cell count, and a final newline (no
+// torn row). Returns the number of data rows.
+int ExpectCompleteCsv(const std::string& path);
 
 }  // namespace pmvs::test
 

@@ -54,40 +54,9 @@ std::vector<Case> LoadCases() {
   return cases;
 }
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 void ReplaceAll(std::string* s, const std::string& from, const std::string& to) {
   for (size_t at = 0; (at = s->find(from, at)) != std::string::npos; at += to.size())
     s->replace(at, from.size(), to);
-}
-
-// Runs pmvs with argv and extra environment variables; stdout and stderr go to files. Returns the
-// exit code, or 128 + signal when it died of one.
-int RunPmvs(const std::vector<std::string>& args, const std::vector<std::string>& env,
-            const std::string& out_path, const std::string& err_path) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int out = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(out, 1);
-    dup2(err, 2);
-    for (const std::string& e : env) putenv(const_cast<char*>(e.c_str()));
-    std::vector<char*> argv;
-    const std::string exe = test::PmvsBinary();
-    argv.push_back(const_cast<char*>(exe.c_str()));
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(exe.c_str(), argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
 class BadInput : public ::testing::TestWithParam<Case> {};
@@ -113,9 +82,9 @@ TEST_P(BadInput, ExitsTwoWithOneLine) {
     }
   }
   const std::string out = scratch + "/stdout.txt", err = scratch + "/stderr.txt";
-  const int rc = RunPmvs(argv, env, out, err);
-  const std::string text = Slurp(err);
-  SCOPED_TRACE("pmvs " + args + "\nstderr: " + text + "stdout: " + Slurp(out).substr(0, 400));
+  const int rc = test::RunPmvs(argv, env, out, err);
+  const std::string text = test::Slurp(err);
+  SCOPED_TRACE("pmvs " + args + "\nstderr: " + text + "stdout: " + test::Slurp(out).substr(0, 400));
   EXPECT_EQ(rc, 2);
   ASSERT_FALSE(text.empty());
   EXPECT_EQ(text.back(), '\n');
@@ -135,7 +104,7 @@ TEST(BadInputCatalogue, HasAtLeast25Cases) { EXPECT_GE(LoadCases().size(), 25u);
 TEST(BadInputCatalogue, StaleSummaryIsRemovedOnFailure) {
   const std::string scratch = test::ScratchDir("bad_stale");
   std::ofstream(scratch + "/summary.json") << "{\"status\": \"converged\"}\n";
-  const int rc = RunPmvs({"run", test::SourcePath("tests/bad_inputs/no_camera_scene.yaml"), "--out",
+  const int rc = test::RunPmvs({"run", test::SourcePath("tests/bad_inputs/no_camera_scene.yaml"), "--out",
                           scratch, "--quiet"},
                          {}, scratch + "/o.txt", scratch + "/e.txt");
   EXPECT_EQ(rc, 2);
