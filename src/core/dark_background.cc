@@ -13,7 +13,7 @@ GrayImage MaskDarkBackground(const GrayImage& image, double level) {
   for (int y = 0; y < std::min(r, H); ++y)
     for (int x = 0; x < W; ++x) col[x] += image(y, x);
   GrayImage out(H, W);
-  const float thr = static_cast<float>(level);
+  const double thr = level;
   for (int y = 0; y < H; ++y) {
     if (y + r < H)
       for (int x = 0; x < W; ++x) col[x] += image(y + r, x);

@@ -6,14 +6,15 @@
 // (m >= 2 b) keeps its value, and the ramp between keeps the image continuous.
 //
 // Why a neighbourhood mean and not the pixel itself: the mean of 25 pixels has noise sigma / 5,
-// so with b >= sigma (five of its standard deviations) practically no background pixel passes,
-// and the target's pixels keep their zero-mean noise, nearly unbiased (w hardly depends on the
-// pixel's own noise). A per-pixel map such as max(0, I - b) is convex: it biases every pixel within
+// so with b >= 1.5 sigma (7.5 of its standard deviations) no background pixel passes but those
+// within 2 px of the target, and the target's pixels keep their zero-mean noise, nearly unbiased
+// (w hardly depends on the pixel's own noise). A per-pixel map such as max(0, I - b) is convex: it biases every pixel within
 // ~2 sigma of b (measured 1.0-1.5 mm of final error at sigma = 5). Why a ramp: a hard cut at
 // m = b aliases, pixels toggling as the image moves (finite differences off by up to 40 % on sx,
 // sy, alpha, against 3 % with the ramp).
 //
-// The equilibrium is unchanged (at the desired pose I = I*, so s = s*). L holds approximately:
+// Noise-free, the equilibrium is unchanged (at the desired pose I = I*, so s = s*); with noise,
+// the few pixels on the ramp pick up a small bias (w is not linear). L holds approximately:
 // the target is unchanged, but the mask's edge moves with the 5 x 5 mean, not exactly with the
 // texture (tests/math/features_fd_test.cc: within 2.9 % for the paper's features at b = 8).
 #pragma once

@@ -41,13 +41,15 @@ TEST(DarkBackground, ConstantImagesFollowTheRamp) {
 }
 
 TEST(DarkBackground, RemovesNoisyBackgroundKeepsNoisyTarget) {
-  // A 200 x 200 frame, black but for a square of 100 gray levels, then noise of sigma = 5.
+  // A 200 x 200 frame, black but for a square of 100 gray levels, then noise of sigma = 5 clipped
+  // at 0 (an 8-bit sensor): the background's mean becomes sigma / sqrt(2 pi) = 2 gray levels.
   std::mt19937_64 rng(11);
   std::normal_distribution<float> n(0, 5);
   GrayImage I(200, 200);
   for (int y = 0; y < 200; ++y)
     for (int x = 0; x < 200; ++x)
-      I(y, x) = ((x >= 60 && x < 140 && y >= 60 && y < 140) ? 100.0f : 0.0f) + n(rng);
+      I(y, x) = std::max(
+          0.0f, ((x >= 60 && x < 140 && y >= 60 && y < 140) ? 100.0f : 0.0f) + n(rng));
   const GrayImage out = MaskDarkBackground(I, 8);
   int background_left = 0, target_changed = 0;
   for (int y = 0; y < 200; ++y) {
@@ -60,9 +62,11 @@ TEST(DarkBackground, RemovesNoisyBackgroundKeepsNoisyTarget) {
   }
   EXPECT_EQ(background_left, 0);
   EXPECT_EQ(target_changed, 0);
-  // Without the mask the background's noise would sum to ~ 5 sqrt(33600) = 917 in m00; the
-  // target's m00 survives to the noise: 6400 px x 100 within a few hundred.
-  EXPECT_NEAR(out.sum(), 6400 * 100.0, 2000.0);
+  // m00: the clipped background adds 33,600 px x 2 = 67,000 without the mask; with it only the
+  // 2-px ring next to the square keeps its (clipped) noise, 656 px x 2 = 1,300, and the target's
+  // 6400 px x 100 its zero-mean noise (+-400).
+  EXPECT_GT(I.sum() - 6400 * 100.0, 50000.0);
+  EXPECT_NEAR(out.sum(), 6400 * 100.0 + 1300.0, 2000.0);
 }
 
 }  // namespace

@@ -248,7 +248,8 @@ TEST(ScenarioParseTest, YamlRoundTrip) {
       LoadScenario(test::SourcePath("scenarios/paper_b2_6dof.yaml"),
                    {"perturbations.sensor.noise_sigma=0.1",
                     "perturbations.lighting=[{light: all, start_s: 1, diffuse: [0.7, 0.8, 0.9]}]",
-                    "description=\"with: colons, and \\\"quotes\\\"\"", "servo.luminance.gain=3"});
+                    "description=\"with: colons, and \\\"quotes\\\"\"", "servo.luminance.gain=3",
+                    "servo.black_level=8"});
   Scenario back = ParseScenario(ToYaml(s), "roundtrip.yaml");
   EXPECT_EQ(ToJson(back), ToJson(s)) << ToYaml(s);
 }
