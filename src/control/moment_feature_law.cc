@@ -33,11 +33,11 @@ MomentFeatureLaw::MomentFeatureLaw(const ServoConfig& c) : config_(c), mask_(Dof
 
 void MomentFeatureLaw::Teach(const GrayImage& taught, const Intrinsics& k, const Plane& plane) {
   zstar_ = 1 / plane.C;  // the desired plane is parallel: C = 1/Z*
+  if (config_.intensity_compensation) p90_star_ = TargetPercentile90(taught);
   const GrayImage desired =
       config_.black_level > 0 ? MaskDarkBackground(taught, config_.black_level) : taught;
   Configure(desired, k);
   const Moments m = ImageMoments(desired, k);
-  if (config_.intensity_compensation) p90_star_ = TargetPercentile90(desired);
   if (!(m(0, 0) > 0)) throw MathError("the desired image has no intensity (m00 = 0)");
   area_star_ = m(0, 0);
   s_star_ = StackFeatures(config_.features, Jets(m, plane, zstar_, area_star_));
@@ -46,20 +46,22 @@ void MomentFeatureLaw::Teach(const GrayImage& taught, const Intrinsics& k, const
 ServoCommand MomentFeatureLaw::Step(const ServoFrame& f) {
   ServoCommand out;
   out.tolerance = config_.tolerance;
-  // Optional black level, then global-gain compensation: scale the image so its target
-  // brightness matches I*'s.
+  // Optional global-gain compensation (scale the image so its target brightness matches I*'s),
+  // then the black level. In this order the mask sees the gain-corrected image, as it saw I*: the
+  // mask does not commute with a gain (its ramp is not linear), so the other order leaves the
+  // gain's error in the ramp's pixels (light_gain_0.80: 7.2 mm instead of 1.4 mm).
   GrayImage dark, scaled;
   const GrayImage* image = f.image;
-  if (config_.black_level > 0) {
-    dark = MaskDarkBackground(*image, config_.black_level);
-    image = &dark;
-  }
   if (config_.intensity_compensation) {
     const double p90 = TargetPercentile90(*image);
     if (p90 > 0 && p90_star_ > 0) {
       scaled = *image * static_cast<float>(p90_star_ / p90);
       image = &scaled;
     }
+  }
+  if (config_.black_level > 0) {
+    dark = MaskDarkBackground(*image, config_.black_level);
+    image = &dark;
   }
   const Moments m = ImageMoments(*image, f.k);
   out.m00 = m(0, 0);
