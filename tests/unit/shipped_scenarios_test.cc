@@ -1,0 +1,67 @@
+// Every scenario and campaign shipped under scenarios/ loads: the strict parser accepts it (no
+// unknown key, type or range error), and for a campaign every law x variant scenario of its first
+// pose loads with its overrides, as `pmvs campaign` checks before its first run. A key renamed in
+// the parser without its files, or a file edited by hand into an error, fails here.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "campaign/campaign_config.h"
+#include "campaign/campaign_plan.h"
+#include "scenario/scenario.h"
+#include "test_support.h"
+
+namespace pmvs {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<fs::path> ShippedYaml(bool campaigns) {
+  std::vector<fs::path> out;
+  for (const auto& e : fs::recursive_directory_iterator(test::SourcePath("scenarios"))) {
+    if (!e.is_regular_file() || e.path().extension() != ".yaml") continue;
+    const bool in_campaigns = e.path().parent_path().filename() == "campaigns";
+    if (in_campaigns == campaigns) out.push_back(e.path());
+  }
+  return out;
+}
+
+TEST(ShippedScenarios, EveryScenarioLoads) {
+  const std::vector<fs::path> files = ShippedYaml(false);
+  EXPECT_GE(files.size(), 40u);  // paper_*, robustness/*, ...
+  for (const fs::path& p : files) {
+    try {
+      const Scenario s = LoadScenario(p.string());
+      EXPECT_FALSE(s.name.empty()) << p;
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << p << ": " << e.what();
+    }
+  }
+}
+
+TEST(ShippedScenarios, EveryCampaignAndItsRunsLoad) {
+  const std::vector<fs::path> files = ShippedYaml(true);
+  EXPECT_GE(files.size(), 4u);
+  const fs::path cwd = fs::current_path();
+  fs::current_path(test::SourcePath(""));  // campaigns name their base relative to the repository
+  for (const fs::path& p : files) {
+    try {
+      const campaign::CampaignConfig c = campaign::LoadCampaign(p.string());
+      int checked = 0;
+      for (const campaign::RunSpec& r : campaign::PlanRuns(c)) {
+        if (r.pose.index != 0) continue;
+        LoadScenario(c.base_path, campaign::RunSets(c, r));
+        ++checked;
+      }
+      EXPECT_EQ(checked, static_cast<int>(c.laws.size() * c.variants.size())) << p;
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << p << ": " << e.what();
+    }
+  }
+  fs::current_path(cwd);
+}
+
+}  // namespace
+}  // namespace pmvs
