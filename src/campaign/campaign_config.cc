@@ -190,22 +190,13 @@ std::string SuccessCriterion::Text() const {
 
 CampaignConfig ParseCampaign(const std::string& yaml_text, const std::string& source_name,
                              const std::vector<std::string>& sets) {
-  fs::path dir = fs::path(source_name).parent_path();
-  if (dir.empty()) dir = ".";
-  const YAML::Node root = scenario_yaml::LoadYamlText(yaml_text, source_name);
-  try {
-    return ParseTree(root, source_name, dir, sets);
-  } catch (const YAML::Exception& e) {
-    throw InputError(source_name + ": " + e.msg);
-  }
+  return scenario_yaml::ParseYamlDocument(
+      yaml_text, source_name,
+      [&](YAML::Node root, const fs::path& dir) { return ParseTree(root, source_name, dir, sets); });
 }
 
 CampaignConfig LoadCampaign(const std::string& path, const std::vector<std::string>& sets) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot read the campaign file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ParseCampaign(ss.str(), path, sets);
+  return ParseCampaign(scenario_yaml::ReadYamlFile(path, "campaign"), path, sets);
 }
 
 nlohmann::json ToJson(const CampaignConfig& c) {

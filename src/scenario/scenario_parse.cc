@@ -220,25 +220,13 @@ Scenario ParseTree(YAML::Node root, const std::string& source, const fs::path& s
 
 Scenario ParseScenario(const std::string& yaml_text, const std::string& source_name,
                        const std::vector<std::string>& sets) {
-  fs::path dir = fs::path(source_name).parent_path();
-  if (dir.empty()) dir = ".";
-  const YAML::Node root = scenario_yaml::LoadYamlText(yaml_text, source_name);
-  try {
-    return ParseTree(root, source_name, dir, sets);
-  } catch (const YAML::Exception& e) {
-    // yaml-cpp should not throw past the typed readers; if it does, keep the one-line contract.
-    throw InputError(source_name + ": " + e.msg);
-  }
+  return scenario_yaml::ParseYamlDocument(
+      yaml_text, source_name,
+      [&](YAML::Node root, const fs::path& dir) { return ParseTree(root, source_name, dir, sets); });
 }
 
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& sets) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw InputError(path + ": scenario file not found");
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  if (in.is_open()) text << in.rdbuf();
-  if (!in.is_open() || in.bad()) throw InputError(path + ": cannot read the scenario file");
-  return ParseScenario(text.str(), path, sets);
+  return ParseScenario(scenario_yaml::ReadYamlFile(path, "scenario"), path, sets);
 }
 
 }  // namespace pmvs

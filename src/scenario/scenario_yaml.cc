@@ -5,7 +5,10 @@
 #include <climits>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <limits>
+#include <sstream>
 
 #include "core/error.h"
 
@@ -294,6 +297,16 @@ YAML::Node LoadYamlText(const std::string& yaml_text, const std::string& source_
   } catch (const YAML::Exception& e) {
     throw InputError(source_name + ": malformed YAML: " + e.msg);
   }
+}
+
+std::string ReadYamlFile(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": " + what + " file not found");
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  if (in.is_open()) text << in.rdbuf();
+  if (!in.is_open() || in.bad()) throw InputError(path + ": cannot read the " + what + " file");
+  return text.str();
 }
 
 }  // namespace pmvs::scenario_yaml

@@ -5,11 +5,14 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
+
+#include "core/error.h"
 
 namespace pmvs::scenario_yaml {
 
@@ -88,5 +91,23 @@ std::vector<YAML::Node> ReadSequence(const Context& ctx, const YAML::Node& node,
 
 // Parses YAML text; malformed YAML is an InputError "source:line:col: malformed YAML: ...".
 YAML::Node LoadYamlText(const std::string& yaml_text, const std::string& source_name);
+
+// The text of the file at path; InputError "path: <what> file not found" or "path: cannot read the
+// <what> file".
+std::string ReadYamlFile(const std::string& path, const std::string& what);
+
+// parse(root, dir) on yaml_text, dir being source_name's folder ("." when it has none). A yaml-cpp
+// exception that gets past the typed readers still becomes one InputError line naming the source.
+template <class Parse>
+auto ParseYamlDocument(const std::string& yaml_text, const std::string& source_name, Parse parse) {
+  std::filesystem::path dir = std::filesystem::path(source_name).parent_path();
+  if (dir.empty()) dir = ".";
+  const YAML::Node root = LoadYamlText(yaml_text, source_name);
+  try {
+    return parse(root, dir);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source_name + ": " + e.msg);
+  }
+}
 
 }  // namespace pmvs::scenario_yaml
