@@ -20,6 +20,16 @@
     <material name="target_mat" texture="target_tex" rgba="1 1 1 1" specular="0" shininess="0"
               reflectance="0" emission="0"/>
     <material name="black" rgba="0 0 0 1" specular="0" shininess="0" reflectance="0" emission="0"/>
+    <!-- Matte occluders: a geom without a material would take MuJoCo's default specular 0.5 and
+         catch the lights' specular colour; src/perturb/occluders.cc sets each one's rgba. -->
+    <material name="occluder0_mat" rgba="0.5 0.5 0.5 1" specular="0" shininess="0" reflectance="0"
+              emission="0"/>
+    <material name="occluder1_mat" rgba="0.5 0.5 0.5 1" specular="0" shininess="0" reflectance="0"
+              emission="0"/>
+    <material name="occluder2_mat" rgba="0.5 0.5 0.5 1" specular="0" shininess="0" reflectance="0"
+              emission="0"/>
+    <material name="occluder3_mat" rgba="0.5 0.5 0.5 1" specular="0" shininess="0" reflectance="0"
+              emission="0"/>
     <!-- A 2 mm slab: top face z = 0 with explicit texcoords; separate vertices for the top face keep
          its normals exactly +z (uniform shading). The loader rewrites vertex for the target size. -->
     <mesh name="target_mesh"
@@ -32,11 +42,12 @@
 
   <worldbody>
     <!-- Directional lights: a flat target is shaded uniformly. No shadows, so the robot never
-         darkens the target. -->
+         darkens the target. Their specular colour shows only on a shiny material (the target's
+         has specular 0 unless perturbations.material sets it). -->
     <light name="key" directional="true" castshadow="false" pos="0.5 0.5 3" dir="-0.3 -0.2 -1"
-           diffuse="0.65 0.65 0.65" specular="0 0 0" ambient="0 0 0"/>
+           diffuse="0.65 0.65 0.65" specular="0.5 0.5 0.5" ambient="0 0 0"/>
     <light name="fill" directional="true" castshadow="false" pos="-0.5 -0.5 3" dir="0.4 0.3 -1"
-           diffuse="0.3 0.3 0.3" specular="0 0 0" ambient="0 0 0"/>
+           diffuse="0.3 0.3 0.3" specular="0.2 0.2 0.2" ambient="0 0 0"/>
     <!-- Matte black floor 3 mm below the target: the constant (zero) border of eq. 29. -->
     <geom name="floor" type="plane" pos="0 0 -0.003" size="6 6 0.1" material="black"
           contype="0" conaffinity="0"/>
@@ -47,19 +58,19 @@
     <!-- Occluder slots for perturbations.occluders (src/perturb/occluders.cc): mocap bodies far
          out of view; a run gives a used slot its shape, size, colour and path. -->
     <body name="occluder0" mocap="true" pos="0 0 -1000">
-      <geom name="occluder0" type="box" size="0.05 0.05 0.05" rgba="0.5 0.5 0.5 1" contype="0"
+      <geom name="occluder0" type="box" size="0.05 0.05 0.05" material="occluder0_mat" contype="0"
             conaffinity="0" mass="0"/>
     </body>
     <body name="occluder1" mocap="true" pos="0 0 -1000">
-      <geom name="occluder1" type="box" size="0.05 0.05 0.05" rgba="0.5 0.5 0.5 1" contype="0"
+      <geom name="occluder1" type="box" size="0.05 0.05 0.05" material="occluder1_mat" contype="0"
             conaffinity="0" mass="0"/>
     </body>
     <body name="occluder2" mocap="true" pos="0 0 -1000">
-      <geom name="occluder2" type="box" size="0.05 0.05 0.05" rgba="0.5 0.5 0.5 1" contype="0"
+      <geom name="occluder2" type="box" size="0.05 0.05 0.05" material="occluder2_mat" contype="0"
             conaffinity="0" mass="0"/>
     </body>
     <body name="occluder3" mocap="true" pos="0 0 -1000">
-      <geom name="occluder3" type="box" size="0.05 0.05 0.05" rgba="0.5 0.5 0.5 1" contype="0"
+      <geom name="occluder3" type="box" size="0.05 0.05 0.05" material="occluder3_mat" contype="0"
             conaffinity="0" mass="0"/>
     </body>
     <camera name="overview" pos="4.5 -2.5 3.0" xyaxes="0.4856 0.8742 0 -0.3567 0.1981 0.9127" fovy="60"/>

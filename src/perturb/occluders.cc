@@ -1,6 +1,8 @@
 // Moving occluders: the scene pre-declares mocap bodies "occluder0".."occluderN-1", each with one
 // geom of the same name (MuJoCo 2.2 cannot add bodies at run time). A used slot gets the
-// occluder's geom type, size and colour; unused slots stay far outside the view.
+// occluder's geom type, size and colour; unused slots stay far outside the view. A slot whose scene
+// declares a material "occluderN_mat" (matte: scene_plane.xml) keeps it, with the occluder's colour;
+// otherwise the geom renders without a material (MuJoCo's default specular 0.5).
 #include <algorithm>
 #include <string>
 
@@ -57,7 +59,11 @@ OccluderSet::OccluderSet(const std::vector<Occluder>& occluders, mjModel* m)
     for (int c = 0; c < 3; ++c) m->geom_size[3 * g + c] = o.size(c);
     for (int c = 0; c < 4; ++c) m->geom_rgba[4 * g + c] = static_cast<float>(o.rgba(c));
     m->geom_rbound[g] = o.size.norm();
-    m->geom_matid[g] = -1;
+    const int mat = mj_name2id(m, mjOBJ_MATERIAL, (SlotName(static_cast<int>(i)) + "_mat").c_str());
+    m->geom_matid[g] = mat;
+    if (mat >= 0) {
+      for (int c = 0; c < 4; ++c) m->mat_rgba[4 * mat + c] = static_cast<float>(o.rgba(c));
+    }
   }
 }
 
