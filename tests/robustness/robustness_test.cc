@@ -21,6 +21,7 @@
 #include "perturb/perturbation_engine.h"
 #include "scenario/scenario.h"
 #include "scenario/scenario_poses.h"
+#include "run_support.h"
 #include "test_support.h"
 
 namespace pmvs {
@@ -30,12 +31,7 @@ Scenario Load(const std::string& name, std::vector<std::string> sets = {}) {
   return LoadScenario(test::SourcePath("scenarios/robustness/" + name + ".yaml"), sets);
 }
 
-struct Outcome {
-  std::string status;
-  std::string dir;
-  Eigen::Vector3d t_mm, r_deg;
-  int iterations = 0;
-};
+using Outcome = test::RunOutcome;
 
 // The feature error can stall at ~1e-5, above the 1e-6 tolerance, where 8-bit rendering leaves no
 // gradient; the run then ends at max_iterations at the goal. Either counts as having arrived.
@@ -43,26 +39,7 @@ bool Arrived(const std::string& status) {
   return status == "converged" || status == "max_iterations";
 }
 
-Outcome RunScenario(const Scenario& s) {
-  RunOptions o;
-  o.out_dir = test::ScratchDir("robustness");
-  o.progress = false;
-  o.write_frames = false;
-  const RunResult r = RunServo(s, o);
-  const auto& e = r.summary["final_pose_error"];
-  Outcome out;
-  out.status = r.summary["status"];
-  out.dir = o.out_dir;
-  for (int i = 0; i < 3; ++i) {
-    out.t_mm(i) = e["translation_mm"][i];
-    out.r_deg(i) = e["rotation_deg"][i];
-  }
-  out.iterations = r.iterations;
-  std::printf("  %-24s %-15s t = [%8.3f %8.3f %8.3f] mm  r = [%7.4f %7.4f %7.4f] deg  %d it\n",
-              s.name.c_str(), out.status.c_str(), out.t_mm(0), out.t_mm(1), out.t_mm(2),
-              out.r_deg(0), out.r_deg(1), out.r_deg(2), out.iterations);
-  return out;
-}
+Outcome RunScenario(const Scenario& s) { return test::RunQuiet(s, "robustness"); }
 
 // A world at the desired pose of scenario s, with its engine, for the mechanism tests.
 struct Bench {
@@ -269,35 +246,8 @@ TEST(Robustness, OccludersThatLeaveChangeNothing) {
   EXPECT_LT((o.t_mm - ref.t_mm).norm(), 0.5);
 }
 
-// Pose error norms per frame (mm, deg) from a run's log.csv.
-struct PoseTrace {
-  std::vector<double> t_mm, r_deg;
-};
-PoseTrace ReadPoseTrace(const std::string& dir) {
-  std::ifstream in(dir + "/log.csv");
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> head;
-  {
-    std::stringstream ss(line);
-    for (std::string c; std::getline(ss, c, ',');) head.push_back(c);
-  }
-  const auto col = [&](const std::string& n) {
-    return static_cast<int>(std::find(head.begin(), head.end(), n) - head.begin());
-  };
-  const int tx = col("pose_tx_mm"), rx = col("pose_rx_deg");
-  PoseTrace p;
-  if (rx + 2 >= static_cast<int>(head.size()) || tx + 2 >= static_cast<int>(head.size())) return p;
-  while (std::getline(in, line)) {
-    std::vector<double> v;
-    std::stringstream ss(line);
-    for (std::string c; std::getline(ss, c, ',');) v.push_back(std::atof(c.c_str()));
-    if (static_cast<int>(v.size()) <= std::max(tx, rx) + 2) continue;
-    p.t_mm.push_back(std::hypot(v[tx], v[tx + 1], v[tx + 2]));
-    p.r_deg.push_back(std::hypot(v[rx], v[rx + 1], v[rx + 2]));
-  }
-  return p;
-}
+using test::PoseTrace;
+using test::ReadPoseTrace;
 
 double Rms(const std::vector<double>& x, size_t from) {
   double s = 0;
