@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 #include <opencv2/imgproc.hpp>
 
+#include "core/dark_background.h"
 #include "core/image.h"
 #include "core/intrinsics.h"
 #include "moments/moments.h"
@@ -59,6 +60,34 @@ void BM_PmvsMoments(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * kW * kH);
 }
 BENCHMARK(BM_PmvsMoments)->Name("pmvs_ComputeMoments/order")->DenseRange(3, 6)->Unit(benchmark::kMicrosecond);
+
+// servo.black_level's cost (core/dark_background.h): the 5 x 5 mask on the same image as float,
+// then the moments of the masked, non-integer image (the double path), against the same float
+// image unmasked (integer-valued: the same path).
+const pmvs::GrayImage& FloatImage() {
+  static const pmvs::GrayImage img = Image().cast<float>();
+  return img;
+}
+void BM_MaskDarkBackground(benchmark::State& state) {
+  for (auto _ : state) {
+    pmvs::GrayImage m = pmvs::MaskDarkBackground(FloatImage(), 8.0);
+    benchmark::DoNotOptimize(m.data());
+  }
+  state.SetItemsProcessed(state.iterations() * kW * kH);
+}
+BENCHMARK(BM_MaskDarkBackground)->Name("pmvs_MaskDarkBackground/level/8")->Unit(benchmark::kMicrosecond);
+void BM_PmvsMomentsFloat(benchmark::State& state) {
+  const pmvs::GrayImage img =
+      state.range(0) ? pmvs::MaskDarkBackground(FloatImage(), 8.0) : FloatImage();
+  pmvs::MomentOptions opt;
+  opt.order = 5;
+  for (auto _ : state) {
+    pmvs::Moments m = pmvs::ComputeMoments(img, kK, opt);
+    benchmark::DoNotOptimize(m(0, 0));
+  }
+  state.SetItemsProcessed(state.iterations() * kW * kH);
+}
+BENCHMARK(BM_PmvsMomentsFloat)->Name("pmvs_ComputeMoments_float/order5/masked")->DenseRange(0, 1)->Unit(benchmark::kMicrosecond);
 
 void BM_OpenCvMoments(benchmark::State& state) {
   const pmvs::Gray8Image& img = Image();
