@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <ostream>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -87,6 +88,9 @@ struct PaperCase {
   bool small;              // 320x240 instead of the scenario's 640x480
   double max_rise;         // largest allowed frame-to-frame rise of |e|, relative to |e0|
 };
+
+// The test's name shows the scenario, not gtest's byte dump of the struct (which holds a pointer).
+void PrintTo(const PaperCase& c, std::ostream* os) { *os << c.scenario; }
 
 class PaperScenarioTest : public ::testing::TestWithParam<PaperCase> {};
 

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -95,8 +96,11 @@ TEST_P(BadInput, ExitsTwoWithOneLine) {
   fs::remove_all(scratch);
 }
 
-INSTANTIATE_TEST_SUITE_P(Catalogue, BadInput, ::testing::ValuesIn(LoadCases()),
-                         [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
+// ctest names each case by this (CMake puts the printed parameter in the name), not by gtest's
+// byte dump of the struct.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
+INSTANTIATE_TEST_SUITE_P(Catalogue, BadInput, ::testing::ValuesIn(LoadCases()));
 
 TEST(BadInputCatalogue, HasAtLeast25Cases) { EXPECT_GE(LoadCases().size(), 25u); }
 
