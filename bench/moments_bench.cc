@@ -1,7 +1,7 @@
 // Raw photometric moments of one 640x480 8-bit image: pmvs ComputeMoments (orders 3..6) against
 // OpenCV's cv::moments (order 3, binaryImage = false, the same bytes) and ViSP 3.5's photometric
 // vpMomentObject::fromImage (DENSE_FULL_OBJECT, orders 3..6), in the same run.
-// Targets (issue 2): pmvs order 5 <= cv::moments order 3, and >= 50x faster than ViSP.
+// Targets (docs/benchmarks.md): pmvs order 5 <= cv::moments order 3, and >= 50x faster than ViSP.
 // Run: scripts/bench (results in docs/benchmarks.md).
 #include <cstdint>
 #include <random>

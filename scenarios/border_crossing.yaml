@@ -1,8 +1,8 @@
-# Issue 10: the target crosses the image border. natural.png, 1.0 m wide, seen from Z* = 0.6 m,
-# fills more than the 45 deg view even at the desired pose, and the initial offset pushes a
-# large part of its texture out of the image. The unweighted moments (law moments) break the
-# constant-border assumption of eq. (29); the weighted moments (law weighted_moments,
-# w = exp(-K r^4), K automatic) do not need it. docs/weighted_moments.md has both runs.
+# The target crosses the image border (docs/weighted_moments.md). natural.png, 1.0 m wide, seen from
+# Z* = 0.6 m, fills more than the 45 deg view even at the desired pose, and the initial offset
+# pushes a large part of its texture out of the image. The unweighted moments (law moments) break
+# the constant-border assumption of eq. (29); the weighted moments (law weighted_moments, w = exp(-K
+# r^4), K automatic) do not need it. docs/weighted_moments.md has both runs.
 name: border_crossing
 description: "target larger than the view, 1.0 m at Z* = 0.6 m, partly outside the image: weighted vs unweighted moments"
 scene: models/scene_plane.xml

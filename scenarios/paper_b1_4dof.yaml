@@ -27,6 +27,6 @@ servo:
   max_iterations: 3000  # lambda = 0.2 is slow: |e| falls by e^-0.2 per simulated second
   tolerance: 1.0e-6
 # In B1 the lighting of the desired image differs from the run's, and part of the texture is
-# occluded at the start. Both come with issue 5 (teach_lighting and static_occlusion); until then
-# this scenario runs unperturbed.
+# occluded at the start. This file runs unperturbed; scenarios/robustness/b1_combo.yaml is B1 with
+# both perturbations (docs/robustness.md).
 perturbations: {}

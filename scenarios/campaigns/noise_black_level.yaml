@@ -1,7 +1,8 @@
 # Sensor noise sigma = 5 gray levels over many initial poses, with and without the dark-background
 # mask (servo.black_level, docs/robustness.md). A noisy run never reaches the 1e-6 feature
 # tolerance, so it ends at max_iterations wherever it settles: success is judged on the final pose
-# alone (< 2 mm and < 0.2 deg), the acceptance of the noise case in issue 5. 90 runs at 320x240.
+# alone (< 2 mm and < 0.2 deg), the acceptance of the noise case (docs/robustness.md). 90 runs at
+# 320x240.
 name: noise_black_level
 description: "moments law with sensor noise sigma = 5: plain vs servo.black_level = 8, 30 poses"
 base: scenarios/paper_sim_6dof.yaml

@@ -1,4 +1,4 @@
-# Robustness suite (issue 5, docs/robustness.md): Gaussian blur sigma = 1 px
+# Robustness suite (docs/robustness.md): Gaussian blur sigma = 1 px
 # Base: 6 DOF from dT = [0.05, -0.04, 0.15] m, dR = [5, -5, 15] deg, natural.png, 320 x 240.
 name: rob_blur_1
 description: "Gaussian blur sigma = 1 px"

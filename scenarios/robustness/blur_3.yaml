@@ -1,4 +1,4 @@
-# Robustness suite (issue 5, docs/robustness.md): Gaussian blur sigma = 3 px
+# Robustness suite (docs/robustness.md): Gaussian blur sigma = 3 px
 # Base: 6 DOF from dT = [0.05, -0.04, 0.15] m, dR = [5, -5, 15] deg, natural.png, 320 x 240.
 name: rob_blur_3
 description: "Gaussian blur sigma = 3 px"

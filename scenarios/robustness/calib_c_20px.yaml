@@ -1,4 +1,4 @@
-# Robustness suite (issue 5, docs/robustness.md): principal point believed 20 px off in x and y
+# Robustness suite (docs/robustness.md): principal point believed 20 px off in x and y
 # Base: 6 DOF from dT = [0.05, -0.04, 0.15] m, dR = [5, -5, 15] deg, natural.png, 320 x 240.
 name: rob_calib_c_20px
 description: "principal point believed 20 px off in x and y"

@@ -1,4 +1,4 @@
-# Robustness suite (issue 5, docs/robustness.md): focal lengths believed 20 % too long
+# Robustness suite (docs/robustness.md): focal lengths believed 20 % too long
 # Base: 6 DOF from dT = [0.05, -0.04, 0.15] m, dR = [5, -5, 15] deg, natural.png, 320 x 240.
 name: rob_calib_f_1.20
 description: "focal lengths believed 20 % too long"

@@ -1,4 +1,4 @@
-# Robustness suite (issue 5, docs/robustness.md): Z* believed 20 % too short
+# Robustness suite (docs/robustness.md): Z* believed 20 % too short
 # Base: 6 DOF from dT = [0.05, -0.04, 0.15] m, dR = [5, -5, 15] deg, natural.png, 320 x 240.
 name: rob_calib_zstar_0.8
 description: "Z* believed 20 % too short"

@@ -1,4 +1,4 @@
-# Robustness suite (issue 5, docs/robustness.md): hand-eye rotation error [2, 2, 2] deg
+# Robustness suite (docs/robustness.md): hand-eye rotation error [2, 2, 2] deg
 # Base: 6 DOF from dT = [0.05, -0.04, 0.15] m, dR = [5, -5, 15] deg, natural.png, 320 x 240.
 name: rob_handeye_2deg
 description: "hand-eye rotation error [2, 2, 2] deg"

@@ -1,4 +1,4 @@
-# Robustness suite (issue 5, docs/robustness.md): the law sees images 5 frames late
+# Robustness suite (docs/robustness.md): the law sees images 5 frames late
 # Base: 6 DOF from dT = [0.05, -0.04, 0.15] m, dR = [5, -5, 15] deg, natural.png, 320 x 240.
 name: rob_latency_5
 description: "the law sees images 5 frames late"

@@ -1,4 +1,4 @@
-# Robustness suite (issue 5, docs/robustness.md): key light turned from [-0.3, -0.2, -1] to [0.3, 0.3, -1]
+# Robustness suite (docs/robustness.md): key light turned from [-0.3, -0.2, -1] to [0.3, 0.3, -1]
 # Base: 6 DOF from dT = [0.05, -0.04, 0.15] m, dR = [5, -5, 15] deg, natural.png, 320 x 240.
 name: rob_light_direction
 description: "key light turned from [-0.3, -0.2, -1] to [0.3, 0.3, -1]"

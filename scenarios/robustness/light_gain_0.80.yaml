@@ -1,4 +1,4 @@
-# Robustness suite (issue 5, docs/robustness.md): teach lighting 0.7, run lighting 0.7 x 0.80 (every light and the headlight)
+# Robustness suite (docs/robustness.md): teach lighting 0.7, run lighting 0.7 x 0.80 (every light and the headlight)
 # Base: 6 DOF from dT = [0.05, -0.04, 0.15] m, dR = [5, -5, 15] deg, natural.png, 320 x 240.
 name: rob_light_gain_0.80
 description: "teach lighting 0.7, run lighting 0.7 x 0.80 (every light and the headlight)"

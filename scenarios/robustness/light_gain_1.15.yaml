@@ -1,4 +1,4 @@
-# Robustness suite (issue 5, docs/robustness.md): teach lighting 0.7, run lighting 0.7 x 1.15
+# Robustness suite (docs/robustness.md): teach lighting 0.7, run lighting 0.7 x 1.15
 # Base: 6 DOF from dT = [0.05, -0.04, 0.15] m, dR = [5, -5, 15] deg, natural.png, 320 x 240.
 name: rob_light_gain_1.15
 description: "teach lighting 0.7, run lighting 0.7 x 1.15"

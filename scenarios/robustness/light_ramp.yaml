@@ -1,4 +1,4 @@
-# Robustness suite (issue 5, docs/robustness.md): every light dims to 0.8 between 1 s and 4 s
+# Robustness suite (docs/robustness.md): every light dims to 0.8 between 1 s and 4 s
 # Base: 6 DOF from dT = [0.05, -0.04, 0.15] m, dR = [5, -5, 15] deg, natural.png, 320 x 240.
 name: rob_light_ramp
 description: "every light dims to 0.8 between 1 s and 4 s"

@@ -1,4 +1,4 @@
-# Robustness suite (issue 5, docs/robustness.md): key light flickers +-20 % at 0.5 Hz
+# Robustness suite (docs/robustness.md): key light flickers +-20 % at 0.5 Hz
 # Base: 6 DOF from dT = [0.05, -0.04, 0.15] m, dR = [5, -5, 15] deg, natural.png, 320 x 240.
 name: rob_light_sine
 description: "key light flickers +-20 % at 0.5 Hz"

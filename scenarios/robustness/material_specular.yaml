@@ -1,4 +1,4 @@
-# Robustness suite (issue 5, docs/robustness.md): shiny target: specular 0.5, shininess 0.3 (view-dependent highlight)
+# Robustness suite (docs/robustness.md): shiny target: specular 0.5, shininess 0.3 (view-dependent highlight)
 # Base: 6 DOF from dT = [0.05, -0.04, 0.15] m, dR = [5, -5, 15] deg, natural.png, 320 x 240.
 name: rob_material_specular
 description: "shiny target: specular 0.5, shininess 0.3 (view-dependent highlight)"

@@ -1,4 +1,4 @@
-# Robustness suite (issue 5, docs/robustness.md): Gaussian noise sigma = 10 gray levels
+# Robustness suite (docs/robustness.md): Gaussian noise sigma = 10 gray levels
 # Base: 6 DOF from dT = [0.05, -0.04, 0.15] m, dR = [5, -5, 15] deg, natural.png, 320 x 240.
 name: rob_noise_10
 description: "Gaussian noise sigma = 10 gray levels"

@@ -1,4 +1,4 @@
-# Robustness suite (issue 5, docs/robustness.md): Gaussian noise sigma = 10 gray levels, with the
+# Robustness suite (docs/robustness.md): Gaussian noise sigma = 10 gray levels, with the
 # dark-background mask servo.black_level (src/core/dark_background.h)
 # Base: 6 DOF from dT = [0.05, -0.04, 0.15] m, dR = [5, -5, 15] deg, natural.png, 320 x 240.
 name: rob_noise_10_black_level

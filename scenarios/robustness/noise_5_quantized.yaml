@@ -1,4 +1,4 @@
-# Robustness suite (issue 5, docs/robustness.md): noise sigma = 5 then 8-bit quantisation (clipping at 0 biases the dark background)
+# Robustness suite (docs/robustness.md): noise sigma = 5 then 8-bit quantisation (clipping at 0 biases the dark background)
 # Base: 6 DOF from dT = [0.05, -0.04, 0.15] m, dR = [5, -5, 15] deg, natural.png, 320 x 240.
 name: rob_noise_5_quantized
 description: "noise sigma = 5 then 8-bit quantisation (clipping at 0 biases the dark background)"

@@ -1,4 +1,4 @@
-# Robustness suite (issue 5, docs/robustness.md): noise sigma = 5 then 8-bit quantisation, with the
+# Robustness suite (docs/robustness.md): noise sigma = 5 then 8-bit quantisation, with the
 # dark-background mask servo.black_level (src/core/dark_background.h)
 # Base: 6 DOF from dT = [0.05, -0.04, 0.15] m, dR = [5, -5, 15] deg, natural.png, 320 x 240.
 name: rob_noise_5_quantized_black_level

@@ -1,4 +1,4 @@
-# Robustness suite (issue 5, docs/robustness.md): a 6 cm dark box crosses the view 0.45 m above the target between 0.5 s and 2.5 s
+# Robustness suite (docs/robustness.md): a 6 cm dark box crosses the view 0.45 m above the target between 0.5 s and 2.5 s
 # Base: 6 DOF from dT = [0.05, -0.04, 0.15] m, dR = [5, -5, 15] deg, natural.png, 320 x 240.
 name: rob_occluder_pass
 description: "a 6 cm dark box crosses the view 0.45 m above the target between 0.5 s and 2.5 s"

@@ -1,4 +1,4 @@
-# Robustness suite (issue 5, docs/robustness.md): two occluders (box and sphere) cross the view before 3 s
+# Robustness suite (docs/robustness.md): two occluders (box and sphere) cross the view before 3 s
 # Base: 6 DOF from dT = [0.05, -0.04, 0.15] m, dR = [5, -5, 15] deg, natural.png, 320 x 240.
 name: rob_occluder_two
 description: "two occluders (box and sphere) cross the view before 3 s"

@@ -1,4 +1,4 @@
-# Robustness suite (issue 5, docs/robustness.md): commands updated at 5 Hz (camera 30 Hz)
+# Robustness suite (docs/robustness.md): commands updated at 5 Hz (camera 30 Hz)
 # Base: 6 DOF from dT = [0.05, -0.04, 0.15] m, dR = [5, -5, 15] deg, natural.png, 320 x 240.
 name: rob_robot_rate_5hz
 description: "commands updated at 5 Hz (camera 30 Hz)"

@@ -1,4 +1,4 @@
-# Robustness suite (issue 5, docs/robustness.md): every joint velocity capped at 0.05
+# Robustness suite (docs/robustness.md): every joint velocity capped at 0.05
 # Base: 6 DOF from dT = [0.05, -0.04, 0.15] m, dR = [5, -5, 15] deg, natural.png, 320 x 240.
 name: rob_robot_saturation_0.05
 description: "every joint velocity capped at 0.05"

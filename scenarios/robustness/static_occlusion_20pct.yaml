@@ -1,4 +1,4 @@
-# Robustness suite (issue 5, docs/robustness.md): a black rectangle over 20 % of the texture for the whole run
+# Robustness suite (docs/robustness.md): a black rectangle over 20 % of the texture for the whole run
 # Base: 6 DOF from dT = [0.05, -0.04, 0.15] m, dR = [5, -5, 15] deg, natural.png, 320 x 240.
 name: rob_static_occlusion_20pct
 description: "a black rectangle over 20 % of the texture for the whole run"

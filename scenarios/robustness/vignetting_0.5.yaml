@@ -1,4 +1,4 @@
-# Robustness suite (issue 5, docs/robustness.md): vignetting: corners 50 % darker
+# Robustness suite (docs/robustness.md): vignetting: corners 50 % darker
 # Base: 6 DOF from dT = [0.05, -0.04, 0.15] m, dR = [5, -5, 15] deg, natural.png, 320 x 240.
 name: rob_vignetting_0.5
 description: "vignetting: corners 50 % darker"

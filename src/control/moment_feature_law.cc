@@ -49,7 +49,8 @@ ServoCommand MomentFeatureLaw::Step(const ServoFrame& f) {
   // Optional global-gain compensation (scale the image so its target brightness matches I*'s),
   // then the black level. In this order the mask sees the gain-corrected image, as it saw I*: the
   // mask does not commute with a gain (its ramp is not linear), so the other order leaves the
-  // gain's error in the ramp's pixels (light_gain_0.80: 7.2 mm instead of 1.4 mm).
+  // gain's error in the ramp's pixels (measured: docs/robustness.md, "Beyond the paper: the
+  // dark-background mask").
   GrayImage dark, scaled;
   const GrayImage* image = f.image;
   if (config_.intensity_compensation) {

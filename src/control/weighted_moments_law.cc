@@ -1,8 +1,8 @@
-// Weighted photometric moments (issue 10): the paper's law (moments_law.cc) on the moments
-// m^w_pq = sum x^p y^q w I dA with w = exp(-K r^4), which vanishes at the image border. The
-// interaction matrix then needs no constant-border assumption (moments/weighted_moments.h), so
-// the target may cross the image border. The features are the usual ones (xn, yn, an, sx, sy,
-// alpha) computed from the weighted jets; a* is the desired image's weighted m00.
+// Weighted photometric moments (docs/weighted_moments.md): the paper's law (moments_law.cc) on the
+// moments m^w_pq = sum x^p y^q w I dA with w = exp(-K r^4), which vanishes at the image border. The
+// interaction matrix then needs no constant-border assumption (moments/weighted_moments.h), so the
+// target may cross the image border. The features are the usual ones (xn, yn, an, sx, sy, alpha)
+// computed from the weighted jets; a* is the desired image's weighted m00.
 //
 // K: servo.weighted.K, or, when it is 0, K = ln(1e5) / r_in^4 with r_in the inscribed radius of
 // the desired image (w = 1e-5 at the edge midpoint nearest the principal point, less elsewhere

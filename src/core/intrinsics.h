@@ -1,4 +1,5 @@
-// Pinhole intrinsics. Normalised coordinates x = (u - cx) / fx, y = (v - cy) / fy (DOMAIN.md).
+// Pinhole intrinsics. Normalised coordinates x = (u - cx) / fx, y = (v - cy) / fy
+// (docs/domain.md, "Frames").
 #pragma once
 #include <string>
 

@@ -1,6 +1,6 @@
 // Rigid transforms and twists. A pose c_T_o maps points of frame o into frame c.
 // A camera twist v = (vx, vy, vz, wx, wy, wz) is expressed in the camera frame (x right, y down,
-// z forward), the convention of all features and laws (DOMAIN.md).
+// z forward), the convention of all features and laws (docs/domain.md, "Frames").
 #pragma once
 #include <Eigen/Geometry>
 

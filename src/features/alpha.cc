@@ -1,6 +1,7 @@
-// Orientation of the intensity distribution, eq. (31) corrected (DOMAIN.md): the denominator is
-// mu20 - mu02, not mu20 + mu02 as the seed text prints. ViSP's vpMomentAlpha uses this form.
-// Values lie in (-pi/2, pi/2]; errors are wrapped modulo pi (FeatureError).
+// Orientation of the intensity distribution, eq. (31) corrected (docs/domain.md, "Where the paper's
+// text is wrong"): the denominator is mu20 - mu02, not mu20 + mu02 as the text prints. ViSP's
+// vpMomentAlpha uses this form. Values lie in (-pi/2, pi/2]; errors are wrapped modulo pi
+// (FeatureError).
 #include "features/feature.h"
 
 namespace pmvs {

@@ -1,5 +1,6 @@
 // Photometric area a = m00 and its normalised form an = Z* sqrt(a* / a) (eq. 30). A global
-// intensity gain k scales a by k, so an then converges to sqrt(k) Z* (DOMAIN.md).
+// intensity gain k scales a by k, so an then converges to sqrt(k) Z* (docs/domain.md, "A global
+// lighting gain is a depth error").
 #include "features/feature.h"
 
 namespace pmvs {

@@ -1,5 +1,6 @@
 // Invariants for the out-of-plane rotations, eqs. (32)-(34), with the signs of ViSP's
-// vpMomentCInvariant (the seed text lost them, DOMAIN.md):
+// vpMomentCInvariant (the paper's extracted text lost them; docs/domain.md, "Where the paper's
+// text is wrong"):
 //   sx = (c2 c3 + s2 s3) / K,  sy = (s2 c3 - c2 s3) / K,  K = I1 I3^(3/2) / sqrt(a),
 //   c1 = mu20 - mu02, s1 = 2 mu11, c2 = mu03 - 3 mu21, s2 = mu30 - 3 mu12,
 //   c3 = c1^2 - s1^2, s3 = 2 s1 c1, I1 = c1^2 + s1^2, I2 = c2^2 + s2^2, I3 = mu20 + mu02.

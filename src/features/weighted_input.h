@@ -1,6 +1,6 @@
-// Features on weighted moments (issue 10): the same feature functions (xn, yn, an, sx, sy, alpha,
-// ...) on jets of the weighted moments m^w_pq (moments/weighted_moments.h). Because each weighted
-// moment carries its own interaction row (derived with grad(w)/w, no constant-border
+// Features on weighted moments (docs/weighted_moments.md): the same feature functions (xn, yn, an,
+// sx, sy, alpha, ...) on jets of the weighted moments m^w_pq (moments/weighted_moments.h). Because
+// each weighted moment carries its own interaction row (derived with grad(w)/w, no constant-border
 // assumption), every feature computed from these jets is the weighted feature with its L.
 #pragma once
 #include "features/feature.h"

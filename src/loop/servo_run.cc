@@ -65,7 +65,7 @@ RunResult RunServo(const Scenario& sc, const RunOptions& opt) {
 
   std::unique_ptr<ServoLaw> law = MakeServoLaw(sc.servo);
   std::unique_ptr<ServoWorld> world = CreateServoWorld(sc);
-  // Perturbations (issue 5, src/perturb): world, sensor and controller side.
+  // Perturbations (src/perturb, docs/robustness.md): world, sensor and controller side.
   std::unique_ptr<PerturbationEngine> perturb = MakePerturbationEngine(sc, world->m());
   perturb->set_texture_uploader([&world](int id) { world->renderer->UploadTexture(id); });
   const Intrinsics k_ctl = perturb->ControllerIntrinsics(world->k);

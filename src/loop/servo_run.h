@@ -1,4 +1,4 @@
-// One servo run, the product's main job (issue 4): teach the desired image, start from the
+// One servo run, the product's main job: teach the desired image, start from the
 // initial pose, then per camera frame render -> features -> law -> twist, held and mapped to the
 // joints by mjcb_control over the physics steps until the next frame. Writes RUN_DIR/summary.json,
 // log.csv and frames/ (README, "Outputs").

@@ -1,7 +1,8 @@
 // A "jet": a value together with its interaction row, d(value)/d(v_c), a 1x6 row over the camera
 // twist. Arithmetic on jets is the chain rule, so a feature computed with jets carries its
-// interaction matrix with it and the two cannot drift apart (DOMAIN.md, "A design that cannot
-// drift"). Every operator below is the ordinary derivative rule of the operation it overloads.
+// interaction matrix with it and the two cannot drift apart (docs/domain.md, "The interaction
+// matrix of a moment"). Every operator below is the ordinary derivative rule of the operation it
+// overloads.
 #pragma once
 #include <cmath>
 

@@ -28,8 +28,9 @@ struct PointFlow {
 };
 PointFlow ImagePointFlow(const Plane& plane);
 
-// For weighted moments integral f w I dA (issue 10): the log-gradient grad(w) / w, when it is a
-// polynomial (e.g. w = exp(-K r^4) gives -4 K r^2 (x, y)). Adds the term f F_k . grad(w)/w.
+// For weighted moments integral f w I dA (docs/weighted_moments.md): the log-gradient grad(w) / w,
+// when it is a polynomial (e.g. w = exp(-K r^4) gives -4 K r^2 (x, y)). Adds the term f F_k .
+// grad(w)/w.
 struct WeightLogGradient {
   Poly gx, gy;
 };

@@ -1,7 +1,7 @@
 // Weighted moments: per pixel I w, then the row-sum scheme of eq. (1) in double,
 //   S_p(v) = sum_u x_u^p w(x_u, y_v) I(u, v),   m_pq = dA sum_v y_v^q S_p(v).
 // w is not separable (r^4 has the cross term 2 x^2 y^2), so it is evaluated per pixel; that and
-// the n + 1 powers per pixel are the whole cost (about 3 ms at 640x480, order 9).
+// the n + 1 powers per pixel are the whole cost.
 #include "moments/weighted_moments.h"
 
 #include <algorithm>

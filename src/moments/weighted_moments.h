@@ -1,4 +1,5 @@
-// Weighted photometric moments (issue 10): m^w_pq = sum over pixels of x^p y^q w(x, y) I dA with
+// Weighted photometric moments (docs/weighted_moments.md): m^w_pq = sum over pixels of
+// x^p y^q w(x, y) I dA with
 //   w(x, y) = exp(-K r^4),  r^2 = x^2 + y^2  (normalised coordinates),
 // a smooth radial weight that vanishes at the image border. The interaction matrix of
 // integral f w I dA follows from the same integration by parts as eq. (29): the border term
@@ -27,9 +28,8 @@ double InscribedRadius(const Intrinsics& k, int width, int height);
 // The automatic K: w = border_weight at the inscribed radius, hence w <= border_weight on the
 // whole border (the edge midpoints nearest the principal point have the largest w).
 // K = -ln(border_weight) / r_in^4. The default 1e-5 (K = 11.5 / r_in^4): the residual border
-// term scales with it, and with 1e-3 a textured border still left 2 % errors in the third-order
-// invariants' L (tests/math/weighted_moments_test.cc, docs/weighted_moments.md); at 1e-5 they
-// are at the finite-difference floor (5e-4).
+// term scales with it; at 1e-3 the third-order invariants' L fail the finite-difference check,
+// at 1e-5 they are at its floor (measured: docs/weighted_moments.md, "Weight and K").
 constexpr double kDefaultBorderWeight = 1e-5;
 double AutoWeightK(const Intrinsics& k, int width, int height,
                    double border_weight = kDefaultBorderWeight);

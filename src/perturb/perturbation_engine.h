@@ -1,6 +1,6 @@
-// The scheduled perturbations of a run (issue 5; scenario key `perturbations`, documented in
-// scenarios/README.md). The run loop calls these hooks and nothing else, so every mechanism lives
-// under src/perturb/:
+// The scheduled perturbations of a run (docs/robustness.md; scenario key `perturbations`,
+// documented in scenarios/README.md). The run loop calls these hooks and nothing else, so every
+// mechanism lives under src/perturb/:
 //   world side (what the camera really sees): lighting, material, occluders, static occlusion;
 //   sensor side (what the image becomes): noise, quantisation, blur, vignetting, latency;
 //   controller side (what the law believes): calibration errors.

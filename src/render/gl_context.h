@@ -26,8 +26,9 @@ class GlContext {
 
 // Creates the context and makes it current. width x height is the size of the default framebuffer
 // (MuJoCo renders into its own offscreen FBO, so this only has to be non-zero for OSMesa).
-// Sets LP_NUM_THREADS=2 first unless the caller set it: llvmpipe then renders 640x480 in ~2.7 ms
-// instead of ~4.6 ms with its default (DOMAIN.md); campaigns running N workers should set 1.
+// Sets LP_NUM_THREADS=2 first unless the caller set it: one run renders with two llvmpipe threads
+// (render times: docs/testbed.md, "Measured numbers"); campaigns running N workers set 1
+// (docs/campaigns.md, "How it runs").
 // Throws SetupError naming the alternative backend when this one cannot start.
 std::unique_ptr<GlContext> CreateGlContext(GlBackend backend, int width = 64, int height = 64);
 

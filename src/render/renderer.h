@@ -17,7 +17,7 @@ namespace pmvs {
 struct RenderOptions {
   int width = 640;
   int height = 480;
-  int msaa = 0;  // samples; 0 = off (MSAA costs ~2.4x, DOMAIN.md)
+  int msaa = 0;  // samples; 0 = off (why off: docs/domain.md, "Aliasing")
   GlBackend backend = GlBackend::kOsmesa;
 };
 

@@ -1,5 +1,6 @@
 // The camera pose world_T_camera in the computer-vision convention (x right, y down, z forward).
-// MuJoCo's camera frame looks along -z with +y up: R_cv = R_mujoco * diag(1, -1, -1) (DOMAIN.md).
+// MuJoCo's camera frame looks along -z with +y up: R_cv = R_mujoco * diag(1, -1, -1)
+// (docs/domain.md, "Frames").
 #pragma once
 #include <Eigen/Geometry>
 #include <mujoco/mujoco.h>

@@ -1,6 +1,6 @@
 // From a camera twist to joint velocities. The twist v_c = (v, w) is in the CV camera frame
-// (DOMAIN.md); it is rotated into the world frame and mapped through the damped pseudo-inverse of
-// the 6 x nv site Jacobian [jacp; jacr] of the site "optical_center".
+// (docs/domain.md, "Frames"); it is rotated into the world frame and mapped through the damped
+// pseudo-inverse of the 6 x nv site Jacobian [jacp; jacr] of the site "optical_center".
 #pragma once
 #include <vector>
 

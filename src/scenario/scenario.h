@@ -110,7 +110,7 @@ struct RobotConfig {
   double damping = 1e-3;  // damped least squares on the Jacobian
 };
 
-// ---- Perturbations (their mechanisms live in src/perturb, issue 5) ----
+// ---- Perturbations (their mechanisms live in src/perturb; docs/robustness.md) ----
 
 // A light change. Gains multiply the light's colour in the model; a scalar gain applies to R, G
 // and B alike. step: the values hold from start_s to end_s (or forever); ramp: they go linearly

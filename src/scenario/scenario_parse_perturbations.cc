@@ -1,5 +1,5 @@
-// The `perturbations` section: typed, range-checked events. What they do to a run is issue 5's
-// (src/perturb); here they are only read and validated, so a bad event fails before the run.
+// The `perturbations` section: typed, range-checked events. What they do to a run lives in
+// src/perturb; here they are only read and validated, so a bad event fails before the run.
 #include <string>
 #include <vector>
 

@@ -18,8 +18,8 @@ namespace pmvs {
 Eigen::Isometry3d DesiredTargetPose(const Scenario& s);
 
 // camera_T_target at the initial pose: (R(dR) R*, t* + dT), R(dR) = Rx Ry Rz (ViSP's
-// moment-servoing example; DOMAIN.md). The target turns about its own origin, so it stays near
-// the centre of view.
+// moment-servoing example; docs/domain.md, "Poses of a scenario"). The target turns about its own
+// origin, so it stays near the centre of view.
 Eigen::Isometry3d InitialTargetPose(const Scenario& s);
 
 // world_T_target from target.pose.

@@ -1,6 +1,6 @@
-// libFuzzer harness for the image loaders (issue 9, scripts/fuzz): the bytes are written to a
-// temporary file and read with ReadGrayImage (any PNG/PGM/JPEG OpenCV decodes) and ReadTexturePng
-// (PNG only). Each must return an image or throw pmvs::InputError.
+// libFuzzer harness for the image loaders (scripts/fuzz, docs/reliability.md): the bytes are
+// written to a temporary file and read with ReadGrayImage (any PNG/PGM/JPEG OpenCV decodes) and
+// ReadTexturePng (PNG only). Each must return an image or throw pmvs::InputError.
 #include <unistd.h>
 
 #include <cstddef>

@@ -1,6 +1,7 @@
-// libFuzzer harness for the scenario parser (issue 9, scripts/fuzz): any text must either parse
-// or throw pmvs::InputError; anything else (a crash, another exception, a sanitizer report) is a
-// finding. A parsed scenario is also dumped back to YAML and re-parsed (ToYaml round trip).
+// libFuzzer harness for the scenario parser (scripts/fuzz, docs/reliability.md): any text must
+// either parse or throw pmvs::InputError; anything else (a crash, another exception, a sanitizer
+// report) is a finding. A parsed scenario is also dumped back to YAML and re-parsed (ToYaml round
+// trip).
 #include <cstddef>
 #include <cstdint>
 #include <string>

@@ -1,4 +1,5 @@
-// Issue 10: scenarios/border_crossing.yaml, shortened (320x240, 300 frames). The target (1.0 m at
+// Weighted moments across the image border (docs/weighted_moments.md):
+// scenarios/border_crossing.yaml, shortened (320x240, 300 frames). The target (1.0 m at
 // Z* = 0.6 m) fills more than the view, so part of its texture is always outside the image and
 // eq. (29)'s constant-border assumption is broken: the unweighted moments law ends far from the
 // goal, the weighted one (w = exp(-K r^4), automatic K) arrives.

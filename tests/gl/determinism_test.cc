@@ -1,5 +1,6 @@
-// Determinism (issue 9): the same scenario and seed give byte-identical log.csv files, with and
-// without seeded sensor noise; a different noise seed gives a different log (the noise is real).
+// Determinism (docs/reliability.md): the same scenario and seed give byte-identical log.csv files,
+// with and without seeded sensor noise; a different noise seed gives a different log (the noise is
+// real).
 #include <sys/wait.h>
 
 #include <algorithm>

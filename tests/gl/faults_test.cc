@@ -1,4 +1,4 @@
-// Runtime faults stop safely (issue 9): each short run at 320x240 provokes one fault through what
+// Runtime faults stop safely: each short run at 320x240 provokes one fault through what
 // the scenario schema allows, and must end with that status in summary.json and a log.csv whose
 // rows are all complete. The non-finite guard (nothing non-finite reaches the joints) is shown on
 // the control callback itself, and an EGL that cannot start is a one-line setup error (exit 3).

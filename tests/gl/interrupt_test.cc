@@ -1,6 +1,7 @@
-// SIGINT and SIGTERM during a run and during a campaign (issue 9): the child pmvs exits on its
-// own, a run leaves summary.json with status "interrupted" and a log.csv of complete rows, and a
-// campaign leaves a results.csv without a torn row that --resume completes without duplicates.
+// SIGINT and SIGTERM during a run and during a campaign (docs/reliability.md): the child pmvs exits
+// on its own, a run leaves summary.json with status "interrupted" and a log.csv of complete rows,
+// and a campaign leaves a results.csv without a torn row that --resume completes without
+// duplicates.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>

@@ -1,4 +1,4 @@
-// pmvs report (issue 7): a short run with --video, `pmvs report`, the files it writes, and
+// pmvs report (docs/report.md): a short run with --video, `pmvs report`, the files it writes, and
 // report.html opened in headless Chromium to check that every image loaded. Skips only when
 // Chromium is not installed. Labels "gl;report".
 #include <sys/wait.h>

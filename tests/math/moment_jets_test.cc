@@ -80,9 +80,10 @@ TEST(MomentJetsTest, AreaAndCentroidMatchChaumette2004) {
 }
 
 TEST(MomentJetsTest, ParallelPoseGivesTheDecoupledStructureOfEq36) {
-  // At A = B = 0, C = 1/Z* and an = Z* (the desired pose), the translation block of (xn, yn, an)
-  // is exactly -identity, the rotation features ignore translations, and the omega_z column is
-  // (yn, -xn, 0, -sy, sx, -1) (DOMAIN.md: eq. 36 wrongly prints zeros for sx and sy).
+  // At A = B = 0, C = 1/Z* and an = Z* (the desired pose), the translation block of (xn, yn, an) is
+  // exactly -identity, the rotation features ignore translations, and the omega_z column is (yn,
+  // -xn, 0, -sy, sx, -1) (docs/domain.md, "Where the paper's text is wrong": eq. 36 prints zeros
+  // for sx and sy).
   const Intrinsics k{400, 400, 159.5, 119.5};
   Eigen::Isometry3d c_T_o = Eigen::Isometry3d::Identity();
   c_T_o.linear() = RotationXYZ(0, 0, 0.4);

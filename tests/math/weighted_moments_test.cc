@@ -1,4 +1,5 @@
-// Weighted photometric moments (issue 10): m^w_pq = sum x^p y^q w I dA, w = exp(-K r^4).
+// Weighted photometric moments (docs/weighted_moments.md): m^w_pq = sum x^p y^q w I dA, w = exp(-K
+// r^4).
 //  1. The kernel against an independent brute-force double sum on a Gaussian blob (w * Gaussian is
 //     not a Gaussian, so there is no simple closed form), 1e-12 relative; K = 0 against
 //     ComputeMoments; the 8-bit and float paths agree; the automatic K puts w <= 1e-5 on the

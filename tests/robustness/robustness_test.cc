@@ -1,5 +1,5 @@
-// Robustness (issue 5): the perturbation mechanisms (src/perturb) on the rendered scene, and the
-// servo runs of scenarios/robustness that physics lets us predict:
+// Robustness (docs/robustness.md): the perturbation mechanisms (src/perturb) on the rendered scene,
+// and the servo runs of scenarios/robustness that physics lets us predict:
 //   a global lighting gain k between teach and run moves the converged camera along the optical
 //   axis only, to sqrt(k) Z* (m00 scales by k and by 1/Z^2; xg, yg and the normalised invariants do
 //   not change); occluders that leave the view before convergence leave the final error unchanged;

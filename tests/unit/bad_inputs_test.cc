@@ -1,7 +1,7 @@
-// The bad-input catalogue (tests/bad_inputs/cases.txt, issue 9): every case runs the real pmvs
-// binary and must end with exit code 2, exactly one line on stderr ("pmvs: error: ...") that
-// contains the expected text (naming the file, key or value), and no summary.json in the output
-// folder. docs/reliability.md, "Errors and statuses".
+// The bad-input catalogue (tests/bad_inputs/cases.txt, docs/reliability.md): every case runs the
+// real pmvs binary and must end with exit code 2, exactly one line on stderr ("pmvs: error: ...")
+// that contains the expected text (naming the file, key or value), and no summary.json in the
+// output folder. docs/reliability.md, "Errors and statuses".
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>

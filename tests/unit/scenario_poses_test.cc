@@ -71,7 +71,8 @@ TEST(ScenarioPosesTest, CameraWorldPosesSeeTheTarget) {
 // The paper's initial poses must keep the whole target in front of the camera. Whether it is in
 // view at the scenario's fovy is printed, with the fovy that would show all of it, rather than
 // asserted: the fix for a target out of view is the field of view or the target size, never the
-// displacement (DOMAIN.md), and tuning those belongs to the servo loop's scenarios.
+// displacement (docs/domain.md, "Poses of a scenario"), and tuning those belongs to the servo
+// loop's scenarios.
 TEST(ScenarioPosesTest, PaperInitialPosesPutTheTargetInFront) {
   for (const char* file : {"scenarios/paper_sim_6dof.yaml", "scenarios/paper_b1_4dof.yaml",
                            "scenarios/paper_b2_6dof.yaml"}) {
