@@ -1,5 +1,6 @@
 // pmvs campaign CAMPAIGN.yaml --out DIR [--jobs N] [--shard i/N] [--resume] [--set key=value]:
 // many servo runs from sampled initial poses (scenarios/campaigns/README.md, docs/campaigns.md).
+#include <cstdio>
 #include <string>
 #include <thread>
 #include <vector>
@@ -19,6 +20,17 @@ struct CampaignArgs {
   bool resume = false, no_plot = false, quiet = false;
 };
 
+}  // namespace
+
+// The outcome's summary on stdout, its warnings on stderr (also used by campaign-merge).
+int PrintCampaignOutcome(const campaign::CampaignOutcome& o, const char* who) {
+  std::printf("%s\n", o.summary.c_str());
+  for (const std::string& w : o.warnings) std::fprintf(stderr, "%s: %s\n", who, w.c_str());
+  return o.exit_code;
+}
+
+namespace {
+
 int Campaign(const CampaignArgs& a) {
   campaign::CampaignOptions opt;
   opt.shard = campaign::ParseShard(a.shard);  // before anything else: a bad shard is exit 2
@@ -27,8 +39,10 @@ int Campaign(const CampaignArgs& a) {
   opt.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   opt.resume = a.resume;
   opt.plot = !a.no_plot;
-  opt.progress = !a.quiet;
-  return campaign::RunCampaign(c, opt);
+  if (!a.quiet) {
+    opt.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+  }
+  return PrintCampaignOutcome(campaign::RunCampaign(c, opt), "pmvs campaign");
 }
 
 }  // namespace

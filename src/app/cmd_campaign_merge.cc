@@ -7,6 +7,8 @@
 
 namespace pmvs::app {
 
+int PrintCampaignOutcome(const campaign::CampaignOutcome& o, const char* who);  // cmd_campaign.cc
+
 CommandAction AddCampaignMergeCommand(CLI::App& app) {
   struct Args {
     std::vector<std::string> dirs;
@@ -18,7 +20,10 @@ CommandAction AddCampaignMergeCommand(CLI::App& app) {
   c->add_option("dirs", a->dirs, "campaign folders (pmvs campaign --shard i/N --out DIR)")->required();
   c->add_option("--out", a->out, "merged folder")->required();
   c->add_flag("--no-plot", a->no_plot, "do not write the plots");
-  return [a] { return campaign::MergeCampaigns(a->dirs, a->out, !a->no_plot); };
+  return [a] {
+    return PrintCampaignOutcome(campaign::MergeCampaigns(a->dirs, a->out, !a->no_plot),
+                                "pmvs campaign-merge");
+  };
 }
 
 }  // namespace pmvs::app

@@ -1,12 +1,13 @@
 // pmvs report RUN_DIR: writes RUN_DIR/report/ (figures of the paper's Fig. 2, montage, run.mp4
 // when the run was made with --video, report.html) with scripts/report.py (docs/report.md).
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "app/command.h"
 #include "core/error.h"
+#include "io/python_script.h"
 
 namespace pmvs::app {
 namespace {
@@ -16,25 +17,18 @@ struct ReportArgs {
   bool no_video = false;
 };
 
-// Single-quoted for /bin/sh.
-std::string ShellQuote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 int Report(const ReportArgs& a) {
   namespace fs = std::filesystem;
   if (!fs::is_directory(a.run_dir)) throw InputError("no such run directory: " + a.run_dir);
   const std::string summary = (fs::path(a.run_dir) / "summary.json").string();
   if (!fs::is_regular_file(summary)) throw InputError("no summary.json in the run directory: " + summary);
-  std::string cmd = "/usr/bin/python3 " +
-                    ShellQuote(std::string(PMVS_SOURCE_DIR) + "/scripts/report.py") + " " +
-                    ShellQuote(a.run_dir);
-  if (a.no_video) cmd += " --no-video";
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0) {
-    std::fprintf(stderr, "pmvs: the report could not be written (%s)\n", cmd.c_str());
+  std::vector<std::string> args;
+  if (a.no_video) args.push_back("--no-video");
+  args.insert(args.end(), {"--", a.run_dir});  // a folder named "-x" is not an option
+  const ScriptResult r = RunPythonScript("report.py", args);
+  if (!r.ok) {
+    std::fprintf(stderr, "pmvs: the report could not be written (%s: %s)\n", r.command.c_str(),
+                 r.error.c_str());
     return kExitRunFailed;
   }
   return kExitOk;

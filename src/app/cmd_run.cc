@@ -1,11 +1,11 @@
 // pmvs run [SCENARIO] [--out DIR] [--set key.path=value ...]: one servo run (README, "pmvs run").
 // With no scenario it runs the embedded default, the paper's 6-DOF simulation.
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
 #include "app/command.h"
+#include "io/python_script.h"
 #include "loop/servo_run.h"
 #include "scenario/scenario.h"
 
@@ -34,10 +34,10 @@ int Run(const RunArgs& a) {
               pe["translation_norm_mm"].get<double>(), pe["rotation_norm_deg"].get<double>(),
               r.out_dir.c_str());
   if (a.report || sc.output.report) {
-    const std::string cmd = "/usr/bin/python3 \"" + std::string(PMVS_SOURCE_DIR) +
-                            "/scripts/report.py\" \"" + r.out_dir + "\"";
-    if (std::system(cmd.c_str()) != 0) {
-      std::fprintf(stderr, "pmvs: the report could not be written (%s)\n", cmd.c_str());
+    const ScriptResult report = RunPythonScript("report.py", {"--", r.out_dir});
+    if (!report.ok) {
+      std::fprintf(stderr, "pmvs: the report could not be written (%s: %s)\n",
+                   report.command.c_str(), report.error.c_str());
       return kExitRunFailed;
     }
   }

@@ -3,8 +3,10 @@
 // every run is a fork + exec of this binary's own `pmvs run`, with LP_NUM_THREADS=1 (one llvmpipe
 // thread per worker). The parent alone writes DIR/results.csv: one append per whole row, then a
 // sorted rewrite (write-then-rename) at the end, so a killed campaign leaves no torn row behind
-// (and --resume drops one if a crash ever did).
+// (and --resume drops one if a crash ever did). The library prints nothing: progress goes to a
+// sink the caller gives, and the outcome carries the lines to show.
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -13,27 +15,38 @@
 
 namespace pmvs::campaign {
 
+// Receives one line of progress (no newline) while a campaign runs.
+using MessageSink = std::function<void(const std::string&)>;
+
 struct CampaignOptions {
   std::string out_dir;
   int jobs = 1;
   Shard shard;
   bool resume = false;
   bool plot = true;
-  bool progress = true;
+  MessageSink progress;  // empty: no progress lines
+};
+
+struct CampaignOutcome {
+  int exit_code = 0;                  // 0, or 1 (see RunCampaign)
+  std::string summary;                // one line: runs done, successes, where summary.json is
+  std::vector<std::string> warnings;  // lines for stderr: interrupted, crashes, missing plots
 };
 
 // Checks everything before the first run (laws registered, every law x variant scenario valid,
 // the folder fit for a new or resumed campaign) and throws InputError otherwise; then runs the
-// missing runs. Returns 0 when every run of the shard has a result and none crashed, 1 otherwise
-// (interrupted, or a worker crashed).
-int RunCampaign(const CampaignConfig& c, const CampaignOptions& opt);
+// missing runs. exit_code is 0 when every run of the shard has a result and none crashed, 1
+// otherwise (interrupted, or a worker crashed).
+CampaignOutcome RunCampaign(const CampaignConfig& c, const CampaignOptions& opt);
 
 // Unions the results of campaign folders (shards of one campaign) into out_dir: results.csv,
 // summary.json, campaign.json and the plots. Throws InputError when the folders belong to
 // different campaigns or disagree about a run.
-int MergeCampaigns(const std::vector<std::string>& dirs, const std::string& out_dir, bool plot);
+CampaignOutcome MergeCampaigns(const std::vector<std::string>& dirs, const std::string& out_dir,
+                               bool plot);
 
-// scripts/campaign_plot.py DIR (matplotlib): false, with a warning, when it could not run.
-bool WritePlots(const std::string& dir);
+// scripts/campaign_plot.py DIR (matplotlib). Returns "" when the plots were written, otherwise
+// a warning saying why not.
+std::string WritePlots(const std::string& dir);
 
 }  // namespace pmvs::campaign

@@ -1,0 +1,46 @@
+// What the campaign's files share (campaign_runner.cc: the steps of RunCampaign;
+// campaign_workers.cc: the worker processes; campaign_merge.cc: merging and the folder's files).
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "campaign/campaign_config.h"
+#include "campaign/campaign_plan.h"
+#include "campaign/campaign_results.h"
+#include "campaign/campaign_runner.h"
+
+namespace pmvs::campaign {
+
+// printf into a string (messages; at most 1023 characters).
+std::string Format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+// Sends a progress line to opt.progress, if any.
+void Say(const CampaignOptions& opt, const std::string& line);
+std::string ShardText(const Shard& s);  // "i/N"
+
+// Throws InputError naming the file when it cannot be read or is not JSON.
+nlohmann::json ReadJson(const std::string& path);
+
+// The shard's runs and the folder's state, known before the first run.
+struct Plan {
+  std::string dir, results, meta;
+  std::vector<RunSpec> all, mine, pending;
+  std::vector<ResultRow> kept;  // results already in the folder (--resume), then the new ones
+};
+
+struct PoolResult {
+  int finished = 0, crashed = 0;
+  bool interrupted = false;
+  double wall_s = 0;
+};
+
+// Runs plan->pending with at most opt.jobs workers at a time, appending each finished run's row to
+// results.csv and to plan->kept, until all are done or a SIGINT or SIGTERM arrives (then the
+// running workers are told to stop and no new one starts).
+PoolResult RunWorkers(const CampaignConfig& c, const CampaignOptions& opt, Plan* plan);
+
+// results.csv (sorted), summary.json and, when plot is set, the plots. Returns the warnings.
+std::vector<std::string> FinishFolder(const CampaignConfig& c, const std::string& dir,
+                                      const std::vector<ResultRow>& rows, int expected, bool plot);
+
+}  // namespace pmvs::campaign

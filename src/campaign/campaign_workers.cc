@@ -1,0 +1,188 @@
+// The worker processes of a campaign: one `pmvs run` per run, fork + exec of this binary.
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <map>
+
+#include "campaign/campaign_internal.h"
+#include "core/error.h"
+#include "loop/interrupt.h"
+
+namespace pmvs::campaign {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::string SelfExe() {
+  std::error_code ec;
+  fs::path p = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw SetupError("cannot find this executable (/proc/self/exe): " + ec.message());
+  return p.string();
+}
+
+std::string RunDirName(int id) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "runs/%06d", id);
+  return buf;
+}
+
+ResultRow RowFor(const CampaignConfig& c, const RunSpec& r) {
+  ResultRow row;
+  row.run_id = r.run_id;
+  row.seed = r.pose.seed;
+  row.shell = r.pose.shell;
+  row.pose = r.pose.index;
+  row.law = c.laws[r.law];
+  row.variant = c.variants[r.variant].name;
+  for (int i = 0; i < 3; ++i) {
+    row.dT[i] = r.pose.dT[i];
+    row.dR[i] = r.pose.dR[i];
+  }
+  row.t_mag_mm = r.pose.dT.norm() * 1e3;
+  row.r_mag_deg = r.pose.dR.norm();
+  return row;
+}
+
+// Fills the outcome from the worker's summary.json; false when there is none.
+bool ReadOutcome(const std::string& run_dir, ResultRow* row) {
+  const std::string path = run_dir + "/summary.json";
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return false;
+  try {
+    const nlohmann::json s = ReadJson(path);
+    const auto num = [](const nlohmann::json& v) {
+      return v.is_number() ? v.get<double>() : std::nan("");
+    };
+    row->status = s.at("status").get<std::string>();
+    row->iterations = s.at("iterations").get<int>();
+    row->final_t_mm = num(s.at("final_pose_error").at("translation_norm_mm"));
+    row->final_r_deg = num(s.at("final_pose_error").at("rotation_norm_deg"));
+    row->final_feature_error = num(s.at("final_feature_error_norm"));
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+struct Worker {
+  RunSpec spec;
+  std::string run_dir;
+  Clock::time_point start;
+};
+
+pid_t Launch(const std::string& exe, const CampaignConfig& c, const RunSpec& r,
+             const std::string& run_dir) {
+  std::vector<std::string> args = {exe,     "run",         c.base_path, "--out",
+                                   run_dir, "--no-frames", "--quiet"};
+  for (const std::string& s : RunSets(c, r)) args.push_back("--set=" + s);
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const std::string log = run_dir + "/run.log";
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) throw SetupError(std::string("fork failed: ") + std::strerror(errno));
+  if (pid == 0) {
+    RemoveInterruptHandlers();  // the worker's own pmvs run installs its handler
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      dup2(fd, 1);
+      dup2(fd, 2);
+      close(fd);
+    }
+    setenv("LP_NUM_THREADS", "1", 1);
+    execv(argv[0], argv.data());
+    std::fprintf(stderr, "exec %s: %s\n", argv[0], std::strerror(errno));
+    _exit(127);
+  }
+  return pid;
+}
+
+void AppendRow(int fd, ResultRow* row) {
+  const std::string line = FormatRow(row);
+  // One write of the whole row (O_APPEND): a kill leaves the row or nothing.
+  const ssize_t n = ::write(fd, line.data(), line.size());
+  if (n != static_cast<ssize_t>(line.size())) {
+    throw InputError(std::string("results.csv: cannot append a row: ") + std::strerror(errno));
+  }
+}
+
+// One worker has exited: its row is appended (unless it was interrupted, so that --resume runs
+// it again).
+void Collect(const CampaignConfig& c, const CampaignOptions& opt, const Worker& w, int fd, Plan* p,
+             PoolResult* pool) {
+  ResultRow row = RowFor(c, w.spec);
+  row.wall_s = std::chrono::duration<double>(Clock::now() - w.start).count();
+  if (!ReadOutcome(w.run_dir, &row)) {
+    if (InterruptRequested()) return;  // killed by the interrupt
+    row.status = "crashed";
+    row.final_t_mm = row.final_r_deg = row.final_feature_error = std::nan("");
+    ++pool->crashed;
+  }
+  if (row.status == "interrupted") return;
+  row.success = IsSuccess(c.success, row.status, row.final_t_mm, row.final_r_deg);
+  AppendRow(fd, &row);
+  p->kept.push_back(row);
+  ++pool->finished;
+  if (!c.keep_logs) fs::remove(w.run_dir + "/log.csv");
+  Say(opt, Format("[%zu/%zu] run %d %s/%s shell %d: %s, %.3g mm, %.3g deg, %d it, %.1f s",
+                  p->kept.size(), p->mine.size(), row.run_id, row.law.c_str(), row.variant.c_str(),
+                  row.shell, row.status.c_str(), row.final_t_mm, row.final_r_deg, row.iterations,
+                  row.wall_s));
+}
+
+}  // namespace
+
+PoolResult RunWorkers(const CampaignConfig& c, const CampaignOptions& opt, Plan* p) {
+  const std::string exe = SelfExe();
+  const int fd = ::open(p->results.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (fd < 0) throw InputError(p->results + ": cannot open for appending: " + std::strerror(errno));
+  ClearInterrupt();
+  InstallInterruptHandlers();
+  std::map<pid_t, Worker> running;
+  std::size_t next = 0;
+  PoolResult pool;
+  const auto t0 = Clock::now();
+  while (true) {
+    while (!InterruptRequested() && running.size() < static_cast<std::size_t>(opt.jobs) &&
+           next < p->pending.size()) {
+      const RunSpec& r = p->pending[next++];
+      const std::string run_dir = p->dir + "/" + RunDirName(r.run_id);
+      fs::create_directories(run_dir);
+      fs::remove(run_dir + "/summary.json");
+      running[Launch(exe, c, r, run_dir)] = {r, run_dir, Clock::now()};
+    }
+    if (running.empty()) break;
+    int wstatus = 0;
+    const pid_t pid = waitpid(-1, &wstatus, 0);
+    if (pid < 0) {
+      if (errno != EINTR) break;
+      if (InterruptRequested()) {
+        for (auto& [worker, w] : running) kill(worker, SIGTERM);
+      }
+      continue;
+    }
+    auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const Worker w = it->second;
+    running.erase(it);
+    Collect(c, opt, w, fd, p, &pool);
+  }
+  ::close(fd);
+  RemoveInterruptHandlers();
+  pool.interrupted = InterruptRequested();
+  pool.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  return pool;
+}
+
+}  // namespace pmvs::campaign

@@ -1,0 +1,51 @@
+#include "io/python_script.h"
+
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+extern char** environ;
+
+namespace pmvs {
+
+std::string ScriptPath(const std::string& name) {
+  return std::string(PMVS_SOURCE_DIR) + "/scripts/" + name;
+}
+
+ScriptResult RunPythonScript(const std::string& name, const std::vector<std::string>& args) {
+  std::vector<std::string> words = {kPython, ScriptPath(name)};
+  words.insert(words.end(), args.begin(), args.end());
+  ScriptResult r;
+  std::vector<char*> argv;
+  for (std::string& w : words) {
+    r.command += (r.command.empty() ? "" : " ") + w;
+    argv.push_back(w.data());
+  }
+  argv.push_back(nullptr);
+  std::fflush(nullptr);  // what this process printed comes before the script's output
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, kPython, nullptr, nullptr, argv.data(), environ);
+  if (rc != 0) {
+    r.error = std::string("cannot start ") + kPython + ": " + std::strerror(rc);
+    return r;
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) {  // a signal handler without SA_RESTART (loop/interrupt.h) interrupts it
+      r.error = std::string("waitpid: ") + std::strerror(errno);
+      return r;
+    }
+  }
+  if (WIFEXITED(status)) {
+    r.ok = WEXITSTATUS(status) == 0;
+    if (!r.ok) r.error = "exit status " + std::to_string(WEXITSTATUS(status));
+  } else if (WIFSIGNALED(status)) {
+    r.error = "killed by signal " + std::to_string(WTERMSIG(status));
+  }
+  return r;
+}
+
+}  // namespace pmvs

@@ -1,0 +1,27 @@
+// The project's Python scripts (scripts/report.py, scripts/campaign_plot.py), run by Debian's
+// interpreter /usr/bin/python3, which has numpy and matplotlib (README, "Dependencies"). One way
+// to call them: fork + exec with an argument vector (posix_spawn), so no shell parses a path and
+// no quoting is needed.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace pmvs {
+
+// The interpreter every script runs under.
+inline constexpr const char* kPython = "/usr/bin/python3";
+
+// The path of scripts/NAME in the source tree this binary was built from.
+std::string ScriptPath(const std::string& name);
+
+struct ScriptResult {
+  bool ok = false;      // the script ran and exited with status 0
+  std::string command;  // the command line, for messages (arguments joined by spaces)
+  std::string error;    // why not ok: "exit status 1", "killed by signal 9", "cannot start ..."
+};
+
+// Runs kPython scripts/NAME ARGS... with this process's stdout, stderr and environment and waits
+// for it. Never throws; a script that cannot start or fails is reported in the result.
+ScriptResult RunPythonScript(const std::string& name, const std::vector<std::string>& args);
+
+}  // namespace pmvs
