@@ -52,3 +52,12 @@ if(VISP_FOUND)
 else()
   message(WARNING "ViSP not found: the ViSP reference tests are not built")
 endif()
+
+# tests/python: pytest tests of the report code (scripts/pmvs_report, scripts/campaign_plot.py)
+# with Debian's python3-pytest; and docs/results.md, regenerated from the committed results files
+# by scripts/results, must equal the committed one. Labels "unit;python".
+add_test(NAME python_report_code
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
+add_test(NAME results_md_is_current COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/results --check)
+set_tests_properties(python_report_code results_md_is_current PROPERTIES LABELS "unit;python"
+  ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")

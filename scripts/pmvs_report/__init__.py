@@ -8,6 +8,7 @@ Importable pieces (also for campaign reports):
   figures.write_montage(run, out_dir)      frames and |I - I*| images
   video.write_video(run, out_path)         camera view | overview camera, H.264
   html.write_html(run, report_dir, files)  report.html
+  campaign.write_campaign_plots(dir)       success_vs_displacement.png of a campaign folder
 """
 import matplotlib
 

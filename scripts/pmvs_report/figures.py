@@ -26,10 +26,12 @@ STYLE = {
 PANEL_SIZE = (3.4, 2.6)  # inches
 COLORS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown"]
 
-# Mathtext labels of the moment features (features/README); unknown names are shown as is.
+# Mathtext labels of the moment features: one per entry of the C++ feature registry,
+# src/features/feature_list.inc (tests/python/test_figures.py checks that the two agree).
 FEATURE_LABELS = {
-    "xn": r"$x_n$", "yn": r"$y_n$", "an": r"$a_n$", "sx": r"$s_x$", "sy": r"$s_y$",
-    "alpha": r"$\alpha$", "px": r"$p_x$", "py": r"$p_y$", "r1": r"$r_1$", "r2": r"$r_2$",
+    "xg": r"$x_g$", "yg": r"$y_g$", "a": r"$a$", "xn": r"$x_n$", "yn": r"$y_n$",
+    "an": r"$a_n$", "sx": r"$s_x$", "sy": r"$s_y$", "px": r"$p_x$", "py": r"$p_y$",
+    "alpha": r"$\alpha$",
 }
 
 PANEL_TITLES = {
@@ -43,6 +45,7 @@ PANEL_FILES = {
 
 
 def feature_label(name):
+    """The mathtext label of a registered feature; any other name is shown as is."""
     return FEATURE_LABELS.get(name, name)
 
 
