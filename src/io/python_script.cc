@@ -12,6 +12,7 @@ extern char** environ;
 namespace pmvs {
 
 std::string ScriptPath(const std::string& name) {
+  if (!name.empty() && name[0] == '/') return name;
   return std::string(PMVS_SOURCE_DIR) + "/scripts/" + name;
 }
 

@@ -11,7 +11,8 @@ namespace pmvs {
 // The interpreter every script runs under.
 inline constexpr const char* kPython = "/usr/bin/python3";
 
-// The path of scripts/NAME in the source tree this binary was built from.
+// The path of scripts/NAME in the source tree this binary was built from; an absolute NAME is
+// returned as it is.
 std::string ScriptPath(const std::string& name);
 
 struct ScriptResult {
@@ -20,7 +21,7 @@ struct ScriptResult {
   std::string error;    // why not ok: "exit status 1", "killed by signal 9", "cannot start ..."
 };
 
-// Runs kPython scripts/NAME ARGS... with this process's stdout, stderr and environment and waits
+// Runs kPython ScriptPath(NAME) ARGS... with this process's stdout, stderr and environment and waits
 // for it. Never throws; a script that cannot start or fails is reported in the result.
 ScriptResult RunPythonScript(const std::string& name, const std::vector<std::string>& args);
 
