@@ -57,7 +57,7 @@ target_include_directories(pmvs_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(pmvs_math PUBLIC Eigen3::Eigen)
 
 # Testbed and loop: rendering, robot, control laws, scenarios, io.
-pmvs_sources(PMVS_SIM_SRC render robot control perturb scenario io loop report campaign)
+pmvs_sources(PMVS_SIM_SRC render robot control perturb schema scenario io loop report campaign)
 # The built-in default scenario is scenarios/paper_sim_6dof.yaml itself.
 set(_default_yaml ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/paper_sim_6dof.yaml)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_default_yaml})

@@ -11,16 +11,15 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "scenario/scenario_internal.h"
-#include "scenario/scenario_yaml.h"
+#include "io/strict_yaml.h"
 
 namespace pmvs::campaign {
 namespace {
 
 namespace fs = std::filesystem;
-using scenario_yaml::Context;
-using scenario_yaml::Fail;
-using scenario_yaml::MapReader;
+using strict_yaml::Context;
+using strict_yaml::Fail;
+using strict_yaml::MapReader;
 
 // Names go into CSV cells and folder names unquoted.
 bool IsName(const std::string& s) {
@@ -32,7 +31,7 @@ bool IsName(const std::string& s) {
 }
 
 std::string ReadName(const Context& ctx, const YAML::Node& node, const std::string& path) {
-  const std::string s = scenario_yaml::ReadString(ctx, node, path);
+  const std::string s = strict_yaml::ReadString(ctx, node, path);
   if (!IsName(s)) Fail(ctx, path, node, "must be a name of letters, digits, '_' and '-', got \"" + s + "\"");
   return s;
 }
@@ -40,10 +39,10 @@ std::string ReadName(const Context& ctx, const YAML::Node& node, const std::stri
 std::vector<std::string> ReadSetList(const Context& ctx, const YAML::Node& node,
                                      const std::string& path) {
   std::vector<std::string> out;
-  const auto items = scenario_yaml::ReadSequence(ctx, node, path);
+  const auto items = strict_yaml::ReadSequence(ctx, node, path);
   for (std::size_t i = 0; i < items.size(); ++i) {
     const std::string p = path + "[" + std::to_string(i) + "]";
-    const std::string s = scenario_yaml::ReadString(ctx, items[i], p);
+    const std::string s = strict_yaml::ReadString(ctx, items[i], p);
     const auto eq = s.find('=');
     if (eq == std::string::npos || eq == 0) {
       Fail(ctx, p, items[i], "must be a scenario override key.path=value, got \"" + s + "\"");
@@ -58,7 +57,7 @@ void ReadInterval(MapReader& r, const std::string& key, double* lo, double* hi) 
   if (!r.Has(key)) return;
   const YAML::Node n = r.Get(key);
   Eigen::VectorXd v =
-      scenario_yaml::ReadVector(r.ctx(), n, r.PathOf(key), 2, scenario_yaml::NonNegative());
+      strict_yaml::ReadVector(r.ctx(), n, r.PathOf(key), 2, strict_yaml::NonNegative());
   if (v[0] > v[1]) Fail(r.ctx(), r.PathOf(key), n, "must be [min, max] with min <= max");
   *lo = v[0];
   *hi = v[1];
@@ -88,8 +87,8 @@ CampaignConfig ParseTree(YAML::Node root, const std::string& source, const fs::p
                          const std::vector<std::string>& sets) {
   Context ctx{source, {}};
   if (root.IsNull()) root.reset(YAML::Node(YAML::NodeType::Map));
-  if (!root.IsMap()) Fail(ctx, "", root, "a campaign must be a YAML map, got " + scenario_yaml::Describe(root));
-  scenario_internal::ApplyOverrides(root, sets, &ctx);
+  if (!root.IsMap()) Fail(ctx, "", root, "a campaign must be a YAML map, got " + strict_yaml::Describe(root));
+  strict_yaml::ApplyOverrides(root, sets, &ctx);
 
   CampaignConfig c;
   c.source = source;
@@ -100,7 +99,7 @@ CampaignConfig ParseTree(YAML::Node root, const std::string& source, const fs::p
   if (r.Has("name")) c.name = ReadName(ctx, r.Get("name"), "name");
   r.String("description", &c.description);
   if (!r.Has("base")) Fail(ctx, "base", YAML::Node(), "is required: the base scenario file");
-  c.base = scenario_yaml::ReadString(ctx, r.Get("base"), "base");
+  c.base = strict_yaml::ReadString(ctx, r.Get("base"), "base");
   c.base_path = ResolveBase(ctx, r.Get("base"), c.base, dir);
   {
     MapReader s(ctx, r.Get("sampler"), "sampler");
@@ -120,7 +119,7 @@ CampaignConfig ParseTree(YAML::Node root, const std::string& source, const fs::p
   }
   if (r.Has("laws")) {
     c.laws.clear();
-    const auto items = scenario_yaml::ReadSequence(ctx, r.Get("laws"), "laws");
+    const auto items = strict_yaml::ReadSequence(ctx, r.Get("laws"), "laws");
     if (items.empty()) Fail(ctx, "laws", r.Get("laws"), "must name at least one law");
     std::set<std::string> seen;
     for (std::size_t i = 0; i < items.size(); ++i) {
@@ -131,7 +130,7 @@ CampaignConfig ParseTree(YAML::Node root, const std::string& source, const fs::p
   }
   if (r.Has("variants")) {
     c.variants.clear();
-    const auto items = scenario_yaml::ReadSequence(ctx, r.Get("variants"), "variants");
+    const auto items = strict_yaml::ReadSequence(ctx, r.Get("variants"), "variants");
     if (items.empty()) Fail(ctx, "variants", r.Get("variants"), "must list at least one variant");
     std::set<std::string> seen;
     for (std::size_t i = 0; i < items.size(); ++i) {
@@ -149,17 +148,17 @@ CampaignConfig ParseTree(YAML::Node root, const std::string& source, const fs::p
   c.set = ReadSetList(ctx, r.Get("set"), "set");
   {
     MapReader s(ctx, r.Get("success"), "success");
-    s.Double("translation_mm", &c.success.translation_mm, scenario_yaml::Positive());
-    s.Double("rotation_deg", &c.success.rotation_deg, scenario_yaml::Positive());
+    s.Double("translation_mm", &c.success.translation_mm, strict_yaml::Positive());
+    s.Double("rotation_deg", &c.success.rotation_deg, strict_yaml::Positive());
     if (s.Has("status")) {
       c.success.statuses.clear();
-      const auto items = scenario_yaml::ReadSequence(ctx, s.Get("status"), "success.status");
+      const auto items = strict_yaml::ReadSequence(ctx, s.Get("status"), "success.status");
       static const std::set<std::string> kStatuses = {
           "converged", "max_iterations", "target_lost", "diverged", "singular",
           "non_finite", "joint_limit", "border"};
       for (std::size_t i = 0; i < items.size(); ++i) {
         const std::string p = "success.status[" + std::to_string(i) + "]";
-        const std::string st = scenario_yaml::ReadString(ctx, items[i], p);
+        const std::string st = strict_yaml::ReadString(ctx, items[i], p);
         if (!kStatuses.count(st)) Fail(ctx, p, items[i], "must be a run status (converged, max_iterations, ...), got \"" + st + "\"");
         c.success.statuses.push_back(st);
       }
@@ -190,13 +189,13 @@ std::string SuccessCriterion::Text() const {
 
 CampaignConfig ParseCampaign(const std::string& yaml_text, const std::string& source_name,
                              const std::vector<std::string>& sets) {
-  return scenario_yaml::ParseYamlDocument(
+  return strict_yaml::ParseYamlDocument(
       yaml_text, source_name,
       [&](YAML::Node root, const fs::path& dir) { return ParseTree(root, source_name, dir, sets); });
 }
 
 CampaignConfig LoadCampaign(const std::string& path, const std::vector<std::string>& sets) {
-  return ParseCampaign(scenario_yaml::ReadYamlFile(path, "campaign"), path, sets);
+  return ParseCampaign(strict_yaml::ReadYamlFile(path, "campaign"), path, sets);
 }
 
 nlohmann::json ToJson(const CampaignConfig& c) {

@@ -25,6 +25,13 @@ std::string Key(bool teach, int i, const char* field) {
 
 LightingSchedule::LightingSchedule(const Perturbations& p, const mjModel* m)
     : run_(p.lighting), teach_(p.teach_lighting), nlight_(m->nlight) {
+  // Directions are kept as written in the scenario (so its dump reruns identically) and
+  // normalised here, once.
+  for (std::vector<LightingEvent>* events : {&run_, &teach_}) {
+    for (LightingEvent& e : *events) {
+      if (e.direction) e.direction->normalize();
+    }
+  }
   diffuse0_.assign(m->light_diffuse, m->light_diffuse + 3 * m->nlight);
   ambient0_.assign(m->light_ambient, m->light_ambient + 3 * m->nlight);
   specular0_.assign(m->light_specular, m->light_specular + 3 * m->nlight);

@@ -1,6 +1,7 @@
 // A scenario: everything one servo run needs, as plain structs with the defaults of the paper's
-// 6-DOF simulation. scenarios/README.md documents every key; the parser (scenario_parse.cc) is
-// strict, so a typo in a key is an error rather than a silently ignored setting.
+// 6-DOF simulation. Each struct has one Fields() (scenario_fields*.cc, docs/schema.md) naming its
+// keys, which the strict parser, ToJson and the documentation test all walk; scenarios/README.md
+// documents every key. A typo in a key is an error rather than a silently ignored setting.
 #pragma once
 #include <Eigen/Core>
 #include <cstdint>
@@ -12,6 +13,8 @@
 #include "core/pose.h"
 
 namespace pmvs {
+
+class FieldVisitor;  // schema/fields.h
 
 struct CameraConfig {
   int width = 640;
@@ -125,7 +128,7 @@ struct LightingEvent {
   std::optional<Eigen::Vector3d> ambient;
   std::optional<Eigen::Vector3d> specular;
   std::optional<Eigen::Vector3d> position;   // world frame, metres
-  std::optional<Eigen::Vector3d> direction;  // world frame, normalised by the parser
+  std::optional<Eigen::Vector3d> direction;  // world frame; the lighting normalises it
   double frequency_hz = 0.0;
   double amplitude = 0.0;
 };
@@ -202,8 +205,8 @@ struct OutputConfig {
 struct Scenario {
   std::string name;  // default: the file's stem ("default" for the built-in scenario)
   std::string description;
-  std::string scene;    // absolute path after parsing (resolved, known to exist)
-  std::string texture;  // absolute path after parsing (resolved, known to exist)
+  std::string scene = "models/scene_plane.xml";  // absolute after parsing (known to exist)
+  std::string texture = "textures/graffiti.png";  // absolute after parsing (known to exist)
   CameraConfig camera;
   TargetConfig target;
   DesiredConfig desired;
@@ -218,6 +221,29 @@ struct Scenario {
   std::string source;             // the file, or "<default>"
   std::vector<std::string> sets;  // the --set overrides applied, in order
 };
+
+// The schema: every key of each struct, once (scenario_fields.cc, scenario_fields_perturbations.cc).
+void Fields(FieldVisitor& v, CameraConfig& c);
+void Fields(FieldVisitor& v, TargetConfig& t);
+void Fields(FieldVisitor& v, DesiredConfig& d);
+void Fields(FieldVisitor& v, InitialConfig& i);
+void Fields(FieldVisitor& v, AdaptiveGainConfig& g);
+void Fields(FieldVisitor& v, LuminanceConfig& c);
+void Fields(FieldVisitor& v, HybridConfig& h);
+void Fields(FieldVisitor& v, BorderConfig& b);
+void Fields(FieldVisitor& v, WeightedConfig& w);
+void Fields(FieldVisitor& v, ServoConfig& s);
+void Fields(FieldVisitor& v, PhysicsConfig& p);
+void Fields(FieldVisitor& v, RobotConfig& r);
+void Fields(FieldVisitor& v, MaterialPerturbation& m);
+void Fields(FieldVisitor& v, Occluder& o);
+void Fields(FieldVisitor& v, StaticOcclusion& s);
+void Fields(FieldVisitor& v, SensorPerturbation& s);
+void Fields(FieldVisitor& v, CalibrationPerturbation& c);
+void Fields(FieldVisitor& v, RobotPerturbation& r);
+void Fields(FieldVisitor& v, Perturbations& p);
+void Fields(FieldVisitor& v, OutputConfig& o);
+void Fields(FieldVisitor& v, Scenario& s);
 
 // Parses a scenario file; `sets` are "key.path=value" overrides applied before validation.
 // Throws InputError with a one-line message naming the file and the key path.

@@ -1,4 +1,4 @@
-#include "scenario/scenario_yaml.h"
+#include "io/strict_yaml.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -12,7 +12,7 @@
 
 #include "core/error.h"
 
-namespace pmvs::scenario_yaml {
+namespace pmvs::strict_yaml {
 namespace {
 
 bool StartsWith(const std::string& s, const std::string& prefix) {
@@ -68,20 +68,6 @@ std::string IntWords(long long lo, long long hi) {
 }
 
 }  // namespace
-
-Range AnyFinite() {
-  double inf = std::numeric_limits<double>::infinity();
-  return {-inf, inf, true, true, "must be a finite number"};
-}
-Range Positive() {
-  return {0.0, std::numeric_limits<double>::infinity(), true, true,
-          "must be a positive finite number"};
-}
-Range NonNegative() {
-  return {0.0, std::numeric_limits<double>::infinity(), false, true,
-          "must be a non-negative finite number"};
-}
-Range Fraction() { return {0.0, 1.0, false, false, "must be a finite number in [0, 1]"}; }
 
 void Fail(const Context& ctx, const std::string& path, const YAML::Node& node,
           const std::string& message) {
@@ -301,7 +287,8 @@ YAML::Node LoadYamlText(const std::string& yaml_text, const std::string& source_
 
 std::string ReadYamlFile(const std::string& path, const std::string& what) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": " + what + " file not found");
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(path + ": " + what + " file not found");
   std::ifstream in(path, std::ios::binary);
   std::stringstream text;
   if (in.is_open()) text << in.rdbuf();
@@ -309,4 +296,4 @@ std::string ReadYamlFile(const std::string& path, const std::string& what) {
   return text.str();
 }
 
-}  // namespace pmvs::scenario_yaml
+}  // namespace pmvs::strict_yaml

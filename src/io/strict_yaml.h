@@ -1,6 +1,6 @@
-// Strict, typed reading of a YAML tree for the scenario parser. Every error is an InputError of
-// one line, "<source>: <key.path>: <what was expected>, got <what was there> (line N)", where the
-// source is the scenario file, or the --set argument that put the value there.
+// Strict, typed reading of a YAML tree, for scenarios and campaigns alike. Every error is an
+// InputError of one line, "<source>: <key.path>: <what was expected>, got <what was there>
+// (line N)", where the source is the file, or the --set argument that put the value there.
 #pragma once
 #include <yaml-cpp/yaml.h>
 
@@ -13,26 +13,20 @@
 #include <vector>
 
 #include "core/error.h"
+#include "io/value_range.h"
 
-namespace pmvs::scenario_yaml {
+namespace pmvs::strict_yaml {
 
 struct Context {
   std::string source;
   std::map<std::string, std::string> set_origin;  // key path -> the --set argument that set it
 };
 
-// Accepted values of a number: [lo, hi], with either end open; `words` says it for humans.
-struct Range {
-  double lo;
-  double hi;
-  bool lo_open;
-  bool hi_open;
-  const char* words;
-};
-Range AnyFinite();
-Range Positive();
-Range NonNegative();
-Range Fraction();  // [0, 1]
+using pmvs::AnyFinite;
+using pmvs::Fraction;
+using pmvs::NonNegative;
+using pmvs::Positive;
+using pmvs::Range;
 
 [[noreturn]] void Fail(const Context& ctx, const std::string& path, const YAML::Node& node,
                        const std::string& message);
@@ -96,6 +90,12 @@ YAML::Node LoadYamlText(const std::string& yaml_text, const std::string& source_
 // <what> file".
 std::string ReadYamlFile(const std::string& path, const std::string& what);
 
+// Applies "key.path=value" overrides to the tree (strict_yaml_overrides.cc). The value is parsed as
+// YAML, so "0.5", "[0, 0, 0.2]" and "{enabled: true}" all work. Missing maps on the way are
+// created; a numeric component indexes a sequence. Records each path's --set in ctx->set_origin,
+// so that later validation errors name the --set rather than the file.
+void ApplyOverrides(YAML::Node& root, const std::vector<std::string>& sets, Context* ctx);
+
 // parse(root, dir) on yaml_text, dir being source_name's folder ("." when it has none). A yaml-cpp
 // exception that gets past the typed readers still becomes one InputError line naming the source.
 template <class Parse>
@@ -110,4 +110,4 @@ auto ParseYamlDocument(const std::string& yaml_text, const std::string& source_n
   }
 }
 
-}  // namespace pmvs::scenario_yaml
+}  // namespace pmvs::strict_yaml

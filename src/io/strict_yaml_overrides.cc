@@ -1,12 +1,13 @@
-// --set key.path=value: edits the YAML tree before validation, so an override is checked exactly
-// like the file's own value and can reach any key, including ones the file leaves out.
+// --set key.path=value (scenarios and campaigns alike): edits the YAML tree before validation, so
+// an override is checked exactly like the file's own value and can reach any key, including ones
+// the file leaves out.
 #include <string>
 #include <vector>
 
 #include "core/error.h"
-#include "scenario/scenario_internal.h"
+#include "io/strict_yaml.h"
 
-namespace pmvs::scenario_internal {
+namespace pmvs::strict_yaml {
 namespace {
 
 std::vector<std::string> SplitPath(const std::string& path) {
@@ -66,8 +67,7 @@ void SetAt(YAML::Node node, const std::vector<std::string>& parts, std::size_t i
 
 }  // namespace
 
-void ApplyOverrides(YAML::Node& root, const std::vector<std::string>& sets,
-                    scenario_yaml::Context* ctx) {
+void ApplyOverrides(YAML::Node& root, const std::vector<std::string>& sets, Context* ctx) {
   for (const std::string& arg : sets) {
     const std::size_t eq = arg.find('=');
     if (eq == std::string::npos) Bad(arg, "expected key.path=value");
@@ -90,4 +90,4 @@ void ApplyOverrides(YAML::Node& root, const std::vector<std::string>& sets,
   }
 }
 
-}  // namespace pmvs::scenario_internal
+}  // namespace pmvs::strict_yaml
