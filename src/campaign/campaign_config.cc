@@ -1,3 +1,5 @@
+// A campaign's schema (Fields, docs/schema.md) and the strict parser, ToJson and FromJson that walk
+// it; scenarios/campaigns/README.md documents every key.
 #include "campaign/campaign_config.h"
 
 #include <yaml-cpp/yaml.h>
@@ -6,12 +8,14 @@
 #include <climits>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <set>
-#include <sstream>
+#include <functional>
 
 #include "core/error.h"
 #include "io/strict_yaml.h"
+#include "loop/run_status.h"
+#include "schema/fields.h"
+#include "schema/json_fields.h"
+#include "schema/yaml_fields.h"
 
 namespace pmvs::campaign {
 namespace {
@@ -30,37 +34,49 @@ bool IsName(const std::string& s) {
   return true;
 }
 
-std::string ReadName(const Context& ctx, const YAML::Node& node, const std::string& path) {
-  const std::string s = strict_yaml::ReadString(ctx, node, path);
-  if (!IsName(s)) Fail(ctx, path, node, "must be a name of letters, digits, '_' and '-', got \"" + s + "\"");
-  return s;
+std::string NameCheck(const std::string& s) {
+  return IsName(s) ? "" : "must be a name of letters, digits, '_' and '-', got \"" + s + "\"";
 }
 
-std::vector<std::string> ReadSetList(const Context& ctx, const YAML::Node& node,
-                                     const std::string& path) {
-  std::vector<std::string> out;
-  const auto items = strict_yaml::ReadSequence(ctx, node, path);
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    const std::string p = path + "[" + std::to_string(i) + "]";
-    const std::string s = strict_yaml::ReadString(ctx, items[i], p);
-    const auto eq = s.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      Fail(ctx, p, items[i], "must be a scenario override key.path=value, got \"" + s + "\"");
-    }
-    out.push_back(s);
-  }
-  return out;
+std::string SetCheck(const std::string& s) {
+  const auto eq = s.find('=');
+  return eq == std::string::npos || eq == 0
+             ? "must be a scenario override key.path=value, got \"" + s + "\""
+             : "";
+}
+
+// A list of scenario overrides "key.path=value".
+void SetList(FieldVisitor& v, const std::string& key, std::vector<std::string>& sets) {
+  v.ListOf(key, sets, {}, [](FieldVisitor& item, std::string& set, std::size_t) {
+    item.String("", set, SetCheck);
+  });
 }
 
 // [min, max] with 0 <= min <= max.
-void ReadInterval(MapReader& r, const std::string& key, double* lo, double* hi) {
-  if (!r.Has(key)) return;
-  const YAML::Node n = r.Get(key);
-  Eigen::VectorXd v =
-      strict_yaml::ReadVector(r.ctx(), n, r.PathOf(key), 2, strict_yaml::NonNegative());
-  if (v[0] > v[1]) Fail(r.ctx(), r.PathOf(key), n, "must be [min, max] with min <= max");
-  *lo = v[0];
-  *hi = v[1];
+void Interval(FieldVisitor& v, const std::string& key, double& lo, double& hi) {
+  Eigen::Vector2d x(lo, hi);
+  v.Vector(key, x, NonNegative());
+  v.Check(x[0] <= x[1], key, "must be [min, max] with min <= max");
+  lo = x[0];
+  hi = x[1];
+}
+
+// True when list[i] equals an item before it.
+template <class T, class Same>
+bool Repeats(const std::vector<T>& list, std::size_t i, Same same) {
+  for (std::size_t k = 0; k < i; ++k) {
+    if (same(list[k], list[i])) return true;
+  }
+  return false;
+}
+
+// A campaign's success statuses: every run status but interrupted (an interrupted run has no row).
+std::vector<std::string> SuccessStatuses() {
+  std::vector<std::string> out;
+  for (const RunStatusInfo& s : RunStatusTable()) {
+    if (s.status != RunStatus::kInterrupted) out.push_back(s.name);
+  }
+  return out;
 }
 
 std::string ResolveBase(const Context& ctx, const YAML::Node& node, const std::string& text,
@@ -87,92 +103,24 @@ CampaignConfig ParseTree(YAML::Node root, const std::string& source, const fs::p
                          const std::vector<std::string>& sets) {
   Context ctx{source, {}};
   if (root.IsNull()) root.reset(YAML::Node(YAML::NodeType::Map));
-  if (!root.IsMap()) Fail(ctx, "", root, "a campaign must be a YAML map, got " + strict_yaml::Describe(root));
+  if (!root.IsMap()) {
+    Fail(ctx, "", root, "a campaign must be a YAML map, got " + strict_yaml::Describe(root));
+  }
   strict_yaml::ApplyOverrides(root, sets, &ctx);
-
   CampaignConfig c;
   c.source = source;
   c.sets = sets;
-  MapReader r(ctx, root, "");
   const std::string stem = fs::path(source).stem().string();
   c.name = IsName(stem) ? stem : "campaign";
-  if (r.Has("name")) c.name = ReadName(ctx, r.Get("name"), "name");
-  r.String("description", &c.description);
-  if (!r.Has("base")) Fail(ctx, "base", YAML::Node(), "is required: the base scenario file");
-  c.base = strict_yaml::ReadString(ctx, r.Get("base"), "base");
-  c.base_path = ResolveBase(ctx, r.Get("base"), c.base, dir);
-  {
-    MapReader s(ctx, r.Get("sampler"), "sampler");
-    SamplerConfig& sc = c.sampler;
-    s.OneOf("kind", &sc.kind, {"random", "grid"});
-    s.Int("shells", &sc.shells, 1, 1000);
-    s.Int("per_shell", &sc.per_shell, 1, 1000000);
-    int seed = static_cast<int>(sc.seed);
-    s.Int("seed", &seed, 0, INT32_MAX);
-    sc.seed = static_cast<std::uint64_t>(seed);
-    ReadInterval(s, "translation_m", &sc.translation_min_m, &sc.translation_max_m);
-    ReadInterval(s, "rotation_deg", &sc.rotation_min_deg, &sc.rotation_max_deg);
-    if (sc.rotation_max_deg > 180) {
-      Fail(ctx, "sampler.rotation_deg", s.Get("rotation_deg"), "must not exceed 180 deg");
-    }
-    s.Finish();
-  }
-  if (r.Has("laws")) {
-    c.laws.clear();
-    const auto items = strict_yaml::ReadSequence(ctx, r.Get("laws"), "laws");
-    if (items.empty()) Fail(ctx, "laws", r.Get("laws"), "must name at least one law");
-    std::set<std::string> seen;
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      const std::string p = "laws[" + std::to_string(i) + "]";
-      c.laws.push_back(ReadName(ctx, items[i], p));
-      if (!seen.insert(c.laws.back()).second) Fail(ctx, p, items[i], "repeats a law");
-    }
-  }
-  if (r.Has("variants")) {
-    c.variants.clear();
-    const auto items = strict_yaml::ReadSequence(ctx, r.Get("variants"), "variants");
-    if (items.empty()) Fail(ctx, "variants", r.Get("variants"), "must list at least one variant");
-    std::set<std::string> seen;
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      const std::string p = "variants[" + std::to_string(i) + "]";
-      MapReader v(ctx, items[i], p);
-      Variant var;
-      if (!v.Has("name")) Fail(ctx, p + ".name", YAML::Node(), "is required");
-      var.name = ReadName(ctx, v.Get("name"), p + ".name");
-      if (!seen.insert(var.name).second) Fail(ctx, p + ".name", v.Get("name"), "repeats a variant's name");
-      var.set = ReadSetList(ctx, v.Get("set"), p + ".set");
-      v.Finish();
-      c.variants.push_back(var);
-    }
-  }
-  c.set = ReadSetList(ctx, r.Get("set"), "set");
-  {
-    MapReader s(ctx, r.Get("success"), "success");
-    s.Double("translation_mm", &c.success.translation_mm, strict_yaml::Positive());
-    s.Double("rotation_deg", &c.success.rotation_deg, strict_yaml::Positive());
-    if (s.Has("status")) {
-      c.success.statuses.clear();
-      const auto items = strict_yaml::ReadSequence(ctx, s.Get("status"), "success.status");
-      static const std::set<std::string> kStatuses = {
-          "converged", "max_iterations", "target_lost", "diverged", "singular",
-          "non_finite", "joint_limit", "border"};
-      for (std::size_t i = 0; i < items.size(); ++i) {
-        const std::string p = "success.status[" + std::to_string(i) + "]";
-        const std::string st = strict_yaml::ReadString(ctx, items[i], p);
-        if (!kStatuses.count(st)) Fail(ctx, p, items[i], "must be a run status (converged, max_iterations, ...), got \"" + st + "\"");
-        c.success.statuses.push_back(st);
-      }
-      if (c.success.statuses.empty()) Fail(ctx, "success.status", s.Get("status"), "must list at least one status");
-    }
-    s.Finish();
-  }
-  if (r.Has("max_iterations")) {
-    int m = 0;
-    r.Int("max_iterations", &m, 1, INT_MAX);
-    c.max_iterations = m;
-  }
-  r.Bool("keep_logs", &c.keep_logs);
-  r.Finish();
+  // base keeps the text as written (campaign.json compares it); base_path is the file.
+  ReadYamlFields(
+      ctx, root, "", [&](FieldVisitor& v) { Fields(v, c); },
+      [&](MapReader& r, const std::string& key, const std::string& fallback) {
+        std::string text = fallback;
+        r.String(key, &text);
+        c.base_path = ResolveBase(ctx, r.Get(key), text, dir);
+        return text;
+      });
   return c;
 }
 
@@ -180,7 +128,8 @@ CampaignConfig ParseTree(YAML::Node root, const std::string& source, const fs::p
 
 std::string SuccessCriterion::Text() const {
   char buf[160];
-  std::snprintf(buf, sizeof buf, "final translation error < %g mm and rotation error < %g deg and status in [",
+  std::snprintf(buf, sizeof buf,
+                "final translation error < %g mm and rotation error < %g deg and status in [",
                 translation_mm, rotation_deg);
   std::string s = buf;
   for (std::size_t i = 0; i < statuses.size(); ++i) s += (i ? ", " : "") + statuses[i];
@@ -189,9 +138,10 @@ std::string SuccessCriterion::Text() const {
 
 CampaignConfig ParseCampaign(const std::string& yaml_text, const std::string& source_name,
                              const std::vector<std::string>& sets) {
-  return strict_yaml::ParseYamlDocument(
-      yaml_text, source_name,
-      [&](YAML::Node root, const fs::path& dir) { return ParseTree(root, source_name, dir, sets); });
+  return strict_yaml::ParseYamlDocument(yaml_text, source_name,
+                                        [&](YAML::Node root, const fs::path& dir) {
+                                          return ParseTree(root, source_name, dir, sets);
+                                        });
 }
 
 CampaignConfig LoadCampaign(const std::string& path, const std::vector<std::string>& sets) {
@@ -199,63 +149,72 @@ CampaignConfig LoadCampaign(const std::string& path, const std::vector<std::stri
 }
 
 nlohmann::json ToJson(const CampaignConfig& c) {
-  nlohmann::json variants = nlohmann::json::array();
-  for (const auto& v : c.variants) variants.push_back({{"name", v.name}, {"set", v.set}});
-  const SamplerConfig& s = c.sampler;
-  nlohmann::json j = {
-      {"name", c.name},
-      {"description", c.description},
-      {"base", c.base},
-      {"sampler",
-       {{"kind", s.kind},
-        {"shells", s.shells},
-        {"per_shell", s.per_shell},
-        {"seed", s.seed},
-        {"translation_m", {s.translation_min_m, s.translation_max_m}},
-        {"rotation_deg", {s.rotation_min_deg, s.rotation_max_deg}}}},
-      {"laws", c.laws},
-      {"variants", variants},
-      {"set", c.set},
-      {"success",
-       {{"translation_mm", c.success.translation_mm},
-        {"rotation_deg", c.success.rotation_deg},
-        {"status", c.success.statuses}}},
-      {"max_iterations", c.max_iterations ? nlohmann::json(*c.max_iterations) : nlohmann::json()},
-      {"keep_logs", c.keep_logs}};
+  CampaignConfig copy = c;
+  nlohmann::json j = WriteJsonFields([&](FieldVisitor& v) { Fields(v, copy); });
+  // campaign.json has always written an unset max_iterations as null (--resume compares it).
+  if (!c.max_iterations) j["max_iterations"] = nullptr;
   return j;
 }
 
 CampaignConfig FromJson(const nlohmann::json& j) {
   CampaignConfig c;
   try {
-    c.name = j.at("name");
-    c.description = j.at("description");
-    c.base = j.at("base");
-    c.base_path = c.base;
-    const auto& s = j.at("sampler");
-    c.sampler.kind = s.at("kind");
-    c.sampler.shells = s.at("shells");
-    c.sampler.per_shell = s.at("per_shell");
-    c.sampler.seed = s.at("seed");
-    c.sampler.translation_min_m = s.at("translation_m").at(0);
-    c.sampler.translation_max_m = s.at("translation_m").at(1);
-    c.sampler.rotation_min_deg = s.at("rotation_deg").at(0);
-    c.sampler.rotation_max_deg = s.at("rotation_deg").at(1);
-    c.laws = j.at("laws").get<std::vector<std::string>>();
-    c.variants.clear();
-    for (const auto& v : j.at("variants")) {
-      c.variants.push_back({v.at("name"), v.at("set").get<std::vector<std::string>>()});
-    }
-    c.set = j.at("set").get<std::vector<std::string>>();
-    c.success.translation_mm = j.at("success").at("translation_mm");
-    c.success.rotation_deg = j.at("success").at("rotation_deg");
-    c.success.statuses = j.at("success").at("status").get<std::vector<std::string>>();
-    if (!j.at("max_iterations").is_null()) c.max_iterations = j.at("max_iterations").get<int>();
-    c.keep_logs = j.at("keep_logs");
+    ReadJsonFields(j, [&](FieldVisitor& v) { Fields(v, c); });
   } catch (const nlohmann::json::exception& e) {
     throw InputError(std::string("campaign.json: not a campaign description: ") + e.what());
   }
+  c.base_path = c.base;
   return c;
+}
+
+void Fields(FieldVisitor& v, SamplerConfig& s) {
+  v.OneOf("kind", s.kind, {"random", "grid"});
+  v.Int("shells", s.shells, 1, 1000);
+  v.Int("per_shell", s.per_shell, 1, 1000000);
+  v.Int("seed", s.seed, 0, INT32_MAX);
+  Interval(v, "translation_m", s.translation_min_m, s.translation_max_m);
+  Interval(v, "rotation_deg", s.rotation_min_deg, s.rotation_max_deg);
+  v.Check(s.rotation_max_deg <= 180, "rotation_deg", "must not exceed 180 deg");
+}
+
+void Fields(FieldVisitor& v, SuccessCriterion& s) {
+  v.Double("translation_mm", s.translation_mm, Positive());
+  v.Double("rotation_deg", s.rotation_deg, Positive());
+  ListRule statuses;
+  statuses.min_items = 1;
+  statuses.too_few = "must list at least one status";
+  v.ListOf("status", s.statuses, statuses, [](FieldVisitor& item, std::string& st, std::size_t) {
+    item.OneOf("", st, SuccessStatuses());
+  });
+}
+
+void Fields(FieldVisitor& v, CampaignConfig& c) {
+  v.String("name", c.name, NameCheck);
+  v.String("description", c.description);
+  v.Require("base", "is required: the base scenario file");
+  v.Path("base", c.base);
+  v.Struct("sampler", c.sampler);
+  ListRule laws;
+  laws.min_items = 1;
+  laws.too_few = "must name at least one law";
+  v.ListOf("laws", c.laws, laws, [&](FieldVisitor& item, std::string& law, std::size_t i) {
+    item.String("", law, NameCheck);
+    item.Check(!Repeats(c.laws, i, std::equal_to<>()), "", "repeats a law");
+  });
+  ListRule variants;
+  variants.min_items = 1;
+  variants.too_few = "must list at least one variant";
+  v.ListOf("variants", c.variants, variants, [&](FieldVisitor& item, Variant& var, std::size_t i) {
+    item.Require("name", "is required");
+    item.String("name", var.name, NameCheck);
+    item.Check(!Repeats(c.variants, i, [](auto& a, auto& b) { return a.name == b.name; }), "name",
+               "repeats a variant's name");
+    SetList(item, "set", var.set);
+  });
+  SetList(v, "set", c.set);
+  v.Struct("success", c.success);
+  v.Int("max_iterations", c.max_iterations, 1, INT_MAX);
+  v.Bool("keep_logs", c.keep_logs);
 }
 
 }  // namespace pmvs::campaign

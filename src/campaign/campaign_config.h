@@ -9,6 +9,10 @@
 #include <string>
 #include <vector>
 
+namespace pmvs {
+class FieldVisitor;  // schema/fields.h
+}
+
 namespace pmvs::campaign {
 
 struct SamplerConfig {
@@ -35,8 +39,8 @@ struct SuccessCriterion {
 struct CampaignConfig {
   std::string name;
   std::string description;
-  std::string source;  // the campaign file
-  std::string base;       // the base scenario as written in the file
+  std::string source;     // the campaign file
+  std::string base;       // the base scenario as written in the file (required)
   std::string base_path;  // ... resolved: absolute, known to exist
   SamplerConfig sampler;
   std::vector<std::string> laws = {"moments"};
@@ -56,6 +60,11 @@ struct CampaignConfig {
 CampaignConfig LoadCampaign(const std::string& path, const std::vector<std::string>& sets = {});
 CampaignConfig ParseCampaign(const std::string& yaml_text, const std::string& source_name,
                              const std::vector<std::string>& sets = {});
+
+// The schema: every key, once (docs/schema.md). The parser, ToJson and FromJson walk it.
+void Fields(FieldVisitor& v, SamplerConfig& s);
+void Fields(FieldVisitor& v, SuccessCriterion& s);
+void Fields(FieldVisitor& v, CampaignConfig& c);
 
 // What identifies the campaign's runs (everything but provenance): resume and merge compare it.
 nlohmann::json ToJson(const CampaignConfig& c);

@@ -2,17 +2,21 @@
 
 namespace pmvs {
 
+const std::vector<RunStatusInfo>& RunStatusTable() {
+  // In the enum's order; the README's "Errors and statuses" table documents each (a test checks).
+  static const std::vector<RunStatusInfo> table = {
+      {RunStatus::kConverged, "converged"},     {RunStatus::kMaxIterations, "max_iterations"},
+      {RunStatus::kTargetLost, "target_lost"},  {RunStatus::kDiverged, "diverged"},
+      {RunStatus::kInterrupted, "interrupted"}, {RunStatus::kSingular, "singular"},
+      {RunStatus::kNonFinite, "non_finite"},    {RunStatus::kJointLimit, "joint_limit"},
+      {RunStatus::kBorder, "border"},
+  };
+  return table;
+}
+
 const char* RunStatusName(RunStatus s) {
-  switch (s) {
-    case RunStatus::kConverged: return "converged";
-    case RunStatus::kMaxIterations: return "max_iterations";
-    case RunStatus::kTargetLost: return "target_lost";
-    case RunStatus::kDiverged: return "diverged";
-    case RunStatus::kInterrupted: return "interrupted";
-    case RunStatus::kSingular: return "singular";
-    case RunStatus::kNonFinite: return "non_finite";
-    case RunStatus::kJointLimit: return "joint_limit";
-    case RunStatus::kBorder: return "border";
+  for (const RunStatusInfo& info : RunStatusTable()) {
+    if (info.status == s) return info.name;
   }
   return "unknown";
 }

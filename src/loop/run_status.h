@@ -1,6 +1,7 @@
 // How a servo run ends (README, "Errors and statuses").
 #pragma once
 #include <string>
+#include <vector>
 
 namespace pmvs {
 
@@ -16,6 +17,12 @@ enum class RunStatus {
   kBorder,         // the target touched the image border and servo.border.policy is "stop"
 };
 
+struct RunStatusInfo {
+  RunStatus status;
+  const char* name;  // summary.json's "status", results.csv's, campaign success.status
+};
+// Every status, once: the one list of their names.
+const std::vector<RunStatusInfo>& RunStatusTable();
 const char* RunStatusName(RunStatus s);
 
 }  // namespace pmvs

@@ -1,5 +1,6 @@
 #include "schema/yaml_fields.h"
 
+#include <algorithm>
 #include <optional>
 #include <utility>
 
@@ -53,7 +54,17 @@ class YamlReader final : public FieldVisitor {
   }
   void OneOf(const std::string& key, std::string& v,
              const std::vector<std::string>& allowed) override {
-    map().OneOf(key, &v, allowed);
+    if (!key.empty()) return map().OneOf(key, &v, allowed);
+    // An item of a list: the same check as MapReader::OneOf, on this node.
+    if (node_.IsScalar() &&
+        std::find(allowed.begin(), allowed.end(), node_.Scalar()) != allowed.end()) {
+      v = node_.Scalar();
+      return;
+    }
+    std::string words = "must be one of";
+    for (std::size_t i = 0; i < allowed.size(); ++i)
+      words += (i ? ", \"" : " \"") + allowed[i] + "\"";
+    Fail(ctx_, path_, node_, words + ", got " + strict_yaml::Describe(node_));
   }
   void NameList(const std::string& key, std::vector<std::string>& v,
                 const std::vector<std::string>& allowed) override {

@@ -54,7 +54,7 @@ class NonDefaultFiller final : public FieldVisitor {
         return;
       }
     }
-    v = allowed.front();
+    v = allowed.back();  // a fresh list item: the last choice, unlike a list's usual first
   }
   void NameList(const std::string&, std::vector<std::string>& v,
                 const std::vector<std::string>& allowed) override {
