@@ -1,10 +1,9 @@
 // pmvs moments IMAGE: the photometric moments, features and interaction matrix of one image,
 // printed as one JSON object (README, "pmvs moments").
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "app/command.h"
 #include "core/error.h"
@@ -21,8 +20,6 @@ struct MomentsArgs {
   int order = 3;
   std::vector<double> plane;
 };
-
-const std::vector<std::string> kFeatures = {"xn", "yn", "an", "sx", "sy", "alpha"};
 
 std::string Key(int p, int q) { return std::to_string(p) + std::to_string(q); }
 
@@ -46,7 +43,8 @@ int RunMoments(const MomentsArgs& a) {
     area_star = md(0, 0);
   }
   const FeatureInput in = MakeFeatureInput(m, plane, a.zstar, area_star);
-  const FeatureVector f = StackFeatures(kFeatures, in);
+  const FeatureVector f = StackFeatures(PaperFeatureNames(), in);
+  const std::vector<std::string>& names = f.names;
 
   nlohmann::json out, moments, centred, features, interaction = nlohmann::json::array();
   for (int p = 0; p <= a.order; ++p)
@@ -54,8 +52,8 @@ int RunMoments(const MomentsArgs& a) {
       moments[Key(p, q)] = m(p, q);
       if (p + q <= in.mu.order()) centred[Key(p, q)] = in.mu(p, q).v;
     }
-  for (size_t i = 0; i < kFeatures.size(); ++i) {
-    features[kFeatures[i]] = f.s(i);
+  for (size_t i = 0; i < names.size(); ++i) {
+    features[names[i]] = f.s(i);
     std::vector<double> row(6);
     for (int k = 0; k < 6; ++k) row[k] = f.L(i, k);  // L is column-major: copy entry by entry
     interaction.push_back(row);
@@ -68,7 +66,7 @@ int RunMoments(const MomentsArgs& a) {
   out["moments"] = moments;
   out["centered"] = centred;
   out["features"] = features;
-  out["interaction_rows"] = kFeatures;
+  out["interaction_rows"] = names;
   out["interaction"] = interaction;
   std::printf("%s\n", out.dump(2).c_str());
   return kExitOk;

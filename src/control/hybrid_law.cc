@@ -4,6 +4,7 @@
 // image error (on [0, 1]) below servo.hybrid.switch_image_error when that is set (> 0). The
 // moment features are logged throughout; phase and switch iteration go to log.csv and summary.json.
 #include "control/servo_law.h"
+#include "schema/fields.h"
 
 namespace pmvs {
 
@@ -12,10 +13,23 @@ std::unique_ptr<ServoLaw> MakeLuminanceLaw(const ServoConfig& config);
 
 namespace {
 
+// servo.hybrid (the luminance phase reads servo.luminance, the luminance law's block).
+struct HybridParams {
+  double switch_feature_error = 1e-3;  // switch when |s - s*| falls below this
+  double switch_image_error = 0.0;     // ... or the RMS image error below this (0 = unused)
+};
+
+void Fields(FieldVisitor& v, HybridParams& h) {
+  v.Double("switch_feature_error", h.switch_feature_error, NonNegative());
+  v.Double("switch_image_error", h.switch_image_error, NonNegative());
+}
+
 class HybridLaw : public ServoLaw {
  public:
   explicit HybridLaw(const ServoConfig& c)
-      : config_(c), moments_(MakeMomentsLaw(c)), luminance_(MakeLuminanceLaw(c)) {}
+      : p_(c.law_params.Get<HybridParams>()),
+        moments_(MakeMomentsLaw(c)),
+        luminance_(MakeLuminanceLaw(c)) {}
 
   void Teach(const GrayImage& desired, const Intrinsics& k, const Plane& plane) override {
     moments_->Teach(desired, k, plane);
@@ -25,10 +39,10 @@ class HybridLaw : public ServoLaw {
   ServoCommand Step(const ServoFrame& f) override {
     ServoCommand m = moments_->Step(f);
     if (switch_iteration_ < 0 && m.status == LawStatus::kOk) {
-      const bool by_features = m.error_norm < config_.hybrid.switch_feature_error;
+      const bool by_features = m.error_norm < p_.switch_feature_error;
       bool by_image = false;
-      if (config_.hybrid.switch_image_error > 0) {
-        by_image = luminance_->Step(f).error_norm < config_.hybrid.switch_image_error;
+      if (p_.switch_image_error > 0) {
+        by_image = luminance_->Step(f).error_norm < p_.switch_image_error;
       }
       if (by_features || by_image) switch_iteration_ = f.iteration;
     }
@@ -46,17 +60,21 @@ class HybridLaw : public ServoLaw {
   nlohmann::json Summary() const override {
     return {{"switch_iteration", switch_iteration_},
             {"switched", switch_iteration_ >= 0},
-            {"switch_feature_error", config_.hybrid.switch_feature_error},
-            {"switch_image_error", config_.hybrid.switch_image_error}};
+            {"switch_feature_error", p_.switch_feature_error},
+            {"switch_image_error", p_.switch_image_error}};
   }
 
  private:
-  ServoConfig config_;
+  HybridParams p_;
   std::unique_ptr<ServoLaw> moments_, luminance_;
   int switch_iteration_ = -1;
 };
 
 }  // namespace
+
+std::unique_ptr<LawParams> HybridLawParams() {
+  return std::make_unique<LawParamsOf<HybridParams>>();
+}
 
 std::unique_ptr<ServoLaw> MakeHybridLaw(const ServoConfig& config) {
   return std::make_unique<HybridLaw>(config);

@@ -5,17 +5,40 @@
 // photometricVisualServoing example: lambda 30, mu 0.01 then 1e-4 after 90 iterations), or the
 // Gauss-Newton variant (mu = 0). Intensities stay in gray levels 0..255 as in ViSP; the reported
 // error norm is the RMS intensity error on the [0, 1] scale.
-#include <cmath>
-
 #include <Eigen/Cholesky>
+#include <climits>
+#include <cmath>
+#include <optional>
 
 #include "control/servo_law.h"
 #include "control/twist_solver.h"
 #include "core/error.h"
 #include "features/luminance.h"
+#include "schema/fields.h"
 
 namespace pmvs {
 namespace {
+
+// servo.luminance: also the hybrid law's luminance phase.
+struct LuminanceParams {
+  int border_px = 10;  // pixels ignored along the image border (the gradients need neighbours)
+  double mu_initial = 0.01;
+  double mu_final = 1e-4;
+  double tolerance = 2e-5;     // converged when the RMS intensity error (on [0, 1]) is below this
+  int switch_iteration = 90;   // iteration at which mu goes from mu_initial to mu_final
+  std::optional<double> gain;  // lambda of the luminance law; unset = servo.gain
+  std::string method = "levenberg_marquardt";  // or "gauss_newton"
+};
+
+void Fields(FieldVisitor& v, LuminanceParams& c) {
+  v.Int("border_px", c.border_px, 0, INT_MAX);
+  v.Double("mu_initial", c.mu_initial, NonNegative());
+  v.Double("mu_final", c.mu_final, NonNegative());
+  v.Int("switch_iteration", c.switch_iteration, 0, INT_MAX);
+  v.Double("tolerance", c.tolerance, Positive());
+  v.Double("gain", c.gain, Positive());
+  v.OneOf("method", c.method, {"levenberg_marquardt", "gauss_newton"});
+}
 
 class LuminanceLaw : public ServoLaw {
  public:
@@ -26,14 +49,16 @@ class LuminanceLaw : public ServoLaw {
 
  private:
   ServoConfig config_;
+  LuminanceParams p_;
   std::array<bool, 6> mask_;
   Eigen::VectorXd s_star_;
   Eigen::MatrixXd L_, H_;  // L at the desired pose (controlled columns), H = L^T L
   int iterations_ = 0;
 };
 
-LuminanceLaw::LuminanceLaw(const ServoConfig& c) : config_(c), mask_(DofMask(c.dof)) {
-  const std::string& m = c.luminance.method;
+LuminanceLaw::LuminanceLaw(const ServoConfig& c)
+    : config_(c), p_(c.law_params.Get<LuminanceParams>()), mask_(DofMask(c.dof)) {
+  const std::string& m = p_.method;
   if (m != "levenberg_marquardt" && m != "gauss_newton") {
     throw InputError("servo.luminance.method: '" + m +
                      "' is not one of levenberg_marquardt, gauss_newton");
@@ -41,7 +66,7 @@ LuminanceLaw::LuminanceLaw(const ServoConfig& c) : config_(c), mask_(DofMask(c.d
 }
 
 void LuminanceLaw::Teach(const GrayImage& desired, const Intrinsics& k, const Plane& plane) {
-  const LuminanceFeature f = ComputeLuminance(desired, k, plane, config_.luminance.border_px);
+  const LuminanceFeature f = ComputeLuminance(desired, k, plane, p_.border_px);
   s_star_ = f.s;
   std::vector<int> cols;
   for (int i = 0; i < 6; ++i)
@@ -54,8 +79,8 @@ void LuminanceLaw::Teach(const GrayImage& desired, const Intrinsics& k, const Pl
 ServoCommand LuminanceLaw::Step(const ServoFrame& f) {
   ServoCommand out;
   out.phase = "luminance";
-  out.tolerance = config_.luminance.tolerance;
-  const Eigen::VectorXd s = LuminanceValues(*f.image, config_.luminance.border_px);
+  out.tolerance = p_.tolerance;
+  const Eigen::VectorXd s = LuminanceValues(*f.image, p_.border_px);
   if (s.size() != s_star_.size()) throw MathError("luminance: image size changed since teach");
   const Eigen::VectorXd e = s - s_star_;
   out.error_norm = std::sqrt(e.squaredNorm() / e.size()) / 255.0;
@@ -65,13 +90,10 @@ ServoCommand LuminanceLaw::Step(const ServoFrame& f) {
     out.message = "non-finite intensities";
     return out;
   }
-  const bool lm = config_.luminance.method == "levenberg_marquardt";
-  const double mu = !lm ? 0.0
-                        : (iterations_ < config_.luminance.switch_iteration
-                               ? config_.luminance.mu_initial
-                               : config_.luminance.mu_final);
+  const bool lm = p_.method == "levenberg_marquardt";
+  const double mu = !lm ? 0.0 : (iterations_ < p_.switch_iteration ? p_.mu_initial : p_.mu_final);
   ++iterations_;
-  const double lambda = config_.luminance.gain.value_or(ServoGain(config_, out.error_norm));
+  const double lambda = p_.gain.value_or(ServoGain(config_, out.error_norm));
   const Eigen::MatrixXd A = H_ + mu * Eigen::MatrixXd(H_.diagonal().asDiagonal());
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(A);
   const Eigen::VectorXd sv = svd.singularValues();
@@ -89,6 +111,10 @@ ServoCommand LuminanceLaw::Step(const ServoFrame& f) {
 }
 
 }  // namespace
+
+std::unique_ptr<LawParams> LuminanceLawParams() {
+  return std::make_unique<LawParamsOf<LuminanceParams>>();
+}
 
 std::unique_ptr<ServoLaw> MakeLuminanceLaw(const ServoConfig& config) {
   return std::make_unique<LuminanceLaw>(config);

@@ -3,18 +3,17 @@
 // control/law_list.inc; adding one is one file, one line there and one test. The run loop installs
 // the chosen law's output as MuJoCo's mjcb_control (loop/control_callback.h).
 #pragma once
+#include <Eigen/Core>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-#include <nlohmann/json.hpp>
-
+#include "control/servo_config.h"
 #include "core/image.h"
 #include "core/intrinsics.h"
 #include "core/pose.h"
-#include "scenario/scenario.h"
 
 namespace pmvs {
 
@@ -35,13 +34,13 @@ const char* LawStatusName(LawStatus s);
 struct ServoCommand {
   Vector6d v = Vector6d::Zero();  // camera twist; zero unless status is kOk
   LawStatus status = LawStatus::kOk;
-  std::string message;            // why, when status is not kOk
-  Eigen::VectorXd s, s_star, e;   // the law's logged features (may be empty for dense laws)
-  double error_norm = 0;          // |e|, the quantity the convergence test uses
-  double tolerance = 0;           // converged when error_norm < tolerance (the law's own scale)
-  double condition = 0;           // condition number of the interaction matrix used
-  double m00 = 0;                 // photometric area of the current image (0 when unused)
-  std::string phase;              // e.g. "moments" or "luminance" for the hybrid law
+  std::string message;           // why, when status is not kOk
+  Eigen::VectorXd s, s_star, e;  // the law's logged features (may be empty for dense laws)
+  double error_norm = 0;         // |e|, the quantity the convergence test uses
+  double tolerance = 0;          // converged when error_norm < tolerance (the law's own scale)
+  double condition = 0;          // condition number of the interaction matrix used
+  double m00 = 0;                // photometric area of the current image (0 when unused)
+  std::string phase;             // e.g. "moments" or "luminance" for the hybrid law
 };
 
 class ServoLaw {
@@ -57,10 +56,15 @@ class ServoLaw {
 };
 
 using ServoLawFactory = std::unique_ptr<ServoLaw> (*)(const ServoConfig& config);
+// The law's parameter block at its defaults, or nullptr for a law without one (NoLawParams).
+using LawParamsFactory = std::unique_ptr<LawParams> (*)();
+std::unique_ptr<LawParams> NoLawParams();
 
 struct ServoLawInfo {
   std::string name;
   ServoLawFactory make;
+  std::string params_key;  // its block is servo.<params_key>; "" when it has none
+  LawParamsFactory make_params;
   std::string description;
 };
 

@@ -1,8 +1,7 @@
 #include "control/twist_solver.h"
 
-#include <cmath>
-
 #include <Eigen/SVD>
+#include <cmath>
 
 #include "core/error.h"
 

@@ -1,13 +1,13 @@
 // The classical control law v = -lambda pinv(L) e (eq. 35), on a chosen subset of the twist's
 // degrees of freedom, with the gain optionally adaptive (ViSP's vpAdaptiveGain).
 #pragma once
+#include <Eigen/Core>
+#include <array>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
+#include "control/servo_config.h"
 #include "core/pose.h"
-#include "scenario/scenario.h"
 
 namespace pmvs {
 
@@ -19,7 +19,7 @@ double ServoGain(const ServoConfig& c, double error_norm);
 
 struct TwistSolution {
   Vector6d v = Vector6d::Zero();
-  double condition = 0;  // sigma_max / sigma_min of L restricted to the controlled columns
+  double condition = 0;   // sigma_max / sigma_min of L restricted to the controlled columns
   bool singular = false;  // condition above the limit, or a non-finite entry
 };
 

@@ -14,29 +14,35 @@
 #include "core/error.h"
 #include "features/weighted_input.h"
 #include "moments/weighted_moments.h"
+#include "schema/fields.h"
 
 namespace pmvs {
 namespace {
 
+// servo.weighted: K = 0 means automatic (above; docs/weighted_moments.md).
+struct WeightedParams {
+  double K = 0.0;
+};
+
+void Fields(FieldVisitor& v, WeightedParams& w) { v.Double("K", w.K, NonNegative()); }
+
 class WeightedMomentsLaw : public MomentFeatureLaw {
  public:
-  explicit WeightedMomentsLaw(const ServoConfig& c) : MomentFeatureLaw(c) {
-    if (!(c.weighted.K >= 0) || !std::isfinite(c.weighted.K)) {
+  explicit WeightedMomentsLaw(const ServoConfig& c)
+      : MomentFeatureLaw(c), p_(c.law_params.Get<WeightedParams>()) {
+    if (!(p_.K >= 0) || !std::isfinite(p_.K)) {
       throw InputError("servo.weighted.K: must be a finite number >= 0 (0 = automatic)");
     }
   }
 
   nlohmann::json Summary() const override {
-    return {{"weight", "exp(-K r^4)"},
-            {"K", K_},
-            {"K_auto", config().weighted.K == 0},
-            {"m00_star", area_star()}};
+    return {{"weight", "exp(-K r^4)"}, {"K", K_}, {"K_auto", p_.K == 0}, {"m00_star", area_star()}};
   }
 
  protected:
   void Configure(const GrayImage& desired, const Intrinsics& k) override {
-    K_ = config().weighted.K > 0
-             ? config().weighted.K
+    K_ = p_.K > 0
+             ? p_.K
              : AutoWeightK(k, static_cast<int>(desired.cols()), static_cast<int>(desired.rows()));
   }
   Moments ImageMoments(const GrayImage& image, const Intrinsics& k) const override {
@@ -51,10 +57,15 @@ class WeightedMomentsLaw : public MomentFeatureLaw {
   std::string Phase() const override { return "weighted_moments"; }
 
  private:
+  WeightedParams p_;
   double K_ = 0;
 };
 
 }  // namespace
+
+std::unique_ptr<LawParams> WeightedMomentsLawParams() {
+  return std::make_unique<LawParamsOf<WeightedParams>>();
+}
 
 std::unique_ptr<ServoLaw> MakeWeightedMomentsLaw(const ServoConfig& config) {
   return std::make_unique<WeightedMomentsLaw>(config);

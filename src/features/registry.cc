@@ -19,6 +19,17 @@ const std::vector<FeatureInfo>& FeatureRegistry() {
   return registry;
 }
 
+std::vector<std::string> FeatureNames() {
+  std::vector<std::string> names;
+  for (const FeatureInfo& f : FeatureRegistry()) names.push_back(f.name);
+  return names;
+}
+
+const std::vector<std::string>& PaperFeatureNames() {
+  static const std::vector<std::string> names = {"xn", "yn", "an", "sx", "sy", "alpha"};
+  return names;
+}
+
 const FeatureInfo& FindFeature(const std::string& name) {
   std::string known;
   for (const FeatureInfo& f : FeatureRegistry()) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "control/servo_config.h"
 #include "core/pose.h"
 
 namespace pmvs {
@@ -39,68 +40,6 @@ struct DesiredConfig {
 struct InitialConfig {
   Eigen::Vector3d translation_m = Eigen::Vector3d::Zero();  // dT
   Eigen::Vector3d rotation_deg = Eigen::Vector3d::Zero();   // dR, R(dR) = Rx Ry Rz
-};
-
-// ViSP's vpAdaptiveGain: lambda(x) = (l0 - linf) exp(-l0' x / (l0 - linf)) + linf, x = |e|.
-struct AdaptiveGainConfig {
-  bool enabled = false;
-  double at_zero = 1.666;
-  double at_infinity = 0.1666;
-  double slope_at_zero = 1.666;
-};
-
-// Photometric (luminance) servoing, Collewet & Marchand 2011.
-struct LuminanceConfig {
-  int border_px = 10;  // pixels ignored along the image border (the gradients need neighbours)
-  double mu_initial = 0.01;
-  double mu_final = 1e-4;
-  double tolerance = 2e-5;  // converged when the RMS intensity error (on [0, 1]) is below this
-  int switch_iteration = 90;   // iteration at which mu goes from mu_initial to mu_final
-  std::optional<double> gain;  // lambda of the luminance law; unset = servo.gain
-  std::string method = "levenberg_marquardt";  // or "gauss_newton"
-};
-
-// Moments first, then luminance near convergence (the paper's recommendation).
-struct HybridConfig {
-  double switch_feature_error = 1e-3;  // switch when |s - s*| falls below this
-  double switch_image_error = 0.0;     // ... or the RMS image error below this (0 = unused)
-};
-
-struct BorderConfig {
-  std::string policy = "warn";  // "warn" or "stop" when the target touches the image border
-  int margin_px = 2;
-};
-
-// Weighted photometric moments (law weighted_moments): intensities weighted by w = exp(-K r^4),
-// r^2 = x^2 + y^2 in normalised coordinates. K = 0 means automatic: K = ln(1e5) / r_in^4, with
-// r_in the distance from the principal point to the nearest image edge, so w <= 1e-5 on the
-// whole border (docs/weighted_moments.md).
-struct WeightedConfig {
-  double K = 0.0;
-};
-
-struct ServoConfig {
-  std::string law = "moments";  // a name in the control laws' registry
-  std::vector<std::string> features = {"xn", "yn", "an", "sx", "sy", "alpha"};
-  std::vector<std::string> dof = {"vx", "vy", "vz", "wx", "wy", "wz"};
-  double gain = 0.5;  // lambda
-  AdaptiveGainConfig adaptive_gain;
-  std::string interaction = "desired";  // L at "desired", "current", or "mean" of the two
-  int max_iterations = 1500;
-  double tolerance = 1e-6;       // converged when |s - s*| < tolerance
-  double still_velocity = 1e-4;  // |v| below which the camera counts as nearly still
-  LuminanceConfig luminance;
-  HybridConfig hybrid;
-  BorderConfig border;
-  double lost_m00_fraction = 0.2;  // target lost when m00 < fraction * m00*
-  int divergence_frames = 30;      // frames of growing error before the run is called diverged
-  WeightedConfig weighted;
-  // Moments law: estimate a global intensity gain between the desired and current images (ratio of
-  // the 90th percentiles of the non-background pixels) and divide it out before the moments.
-  bool intensity_compensation = false;
-  // Moment laws: pixels whose 5 x 5 mean is at most black_level gray levels are background and set
-  // to 0 before the moments, in I* and I alike (core/dark_background.h). 0 = off.
-  double black_level = 0.0;
 };
 
 struct PhysicsConfig {
@@ -227,12 +166,6 @@ void Fields(FieldVisitor& v, CameraConfig& c);
 void Fields(FieldVisitor& v, TargetConfig& t);
 void Fields(FieldVisitor& v, DesiredConfig& d);
 void Fields(FieldVisitor& v, InitialConfig& i);
-void Fields(FieldVisitor& v, AdaptiveGainConfig& g);
-void Fields(FieldVisitor& v, LuminanceConfig& c);
-void Fields(FieldVisitor& v, HybridConfig& h);
-void Fields(FieldVisitor& v, BorderConfig& b);
-void Fields(FieldVisitor& v, WeightedConfig& w);
-void Fields(FieldVisitor& v, ServoConfig& s);
 void Fields(FieldVisitor& v, PhysicsConfig& p);
 void Fields(FieldVisitor& v, RobotConfig& r);
 void Fields(FieldVisitor& v, MaterialPerturbation& m);

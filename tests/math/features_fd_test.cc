@@ -1,15 +1,18 @@
 // Every feature's interaction row against finite differences of rendered images: the textured
 // plane is warped (core/plane_warp.h, supersampled, no MuJoCo) at pose P and at P moved by a small
 // camera twist +-v dt, and (s(P+) - s(P-)) / (2 dt) must match L_s(P) v within 1 % of the
-// column's norm, for each of the 6 DOF, at a parallel and two tilted poses. With the dark-background
-// mask (servo.black_level = 8, core/dark_background.h) the mask is not exactly carried by the
-// image motion (its 5 x 5 mean is taken in the image), so L holds less tightly: within 5 % for the
-// paper's six features (measured worst 2.9 %, sy), 20 % for the others (px, py: 10.5 %).
+// column's norm, for each of the 6 DOF, at a parallel and two tilted poses. With the
+// dark-background mask (servo.black_level = 8, core/dark_background.h) the mask is not exactly
+// carried by the image motion (its 5 x 5 mean is taken in the image), so L holds less tightly:
+// within 5 % for the paper's six features (measured worst 2.9 %, sy), 20 % for the others (px,
+// py: 10.5 %).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <tuple>
-
-#include <gtest/gtest.h>
 
 #include "core/dark_background.h"
 #include "core/plane_warp.h"
@@ -60,8 +63,15 @@ TEST_P(FeaturesFdTest, InteractionMatchesFiniteDifferences) {
   };
   const PoseCase& c = cases[std::get<0>(GetParam())];
   const double level = std::get<1>(GetParam());
-  const std::vector<std::string> names = {"xn", "yn", "an", "sx", "sy", "alpha",
-                                          "xg", "yg", "a",  "px", "py"};
+  // Every registered feature; the paper's six (eq. 30) and the others are held to their own
+  // tolerances, each relative to its group's column norm.
+  std::vector<std::string> names;
+  std::vector<bool> paper;
+  for (const FeatureInfo& info : FeatureRegistry()) {
+    names.push_back(info.name);
+    const std::vector<std::string>& six = PaperFeatureNames();
+    paper.push_back(std::find(six.begin(), six.end(), info.name) != six.end());
+  }
   const FeatureVector f = Features(tex, c.c_T_o, names, true, level);
   const double dt = 1e-3;
   std::map<std::string, double> worst;
@@ -73,14 +83,16 @@ TEST_P(FeaturesFdTest, InteractionMatchesFiniteDifferences) {
     const Eigen::VectorXd fd = FeatureError(fp, fm) / (2 * dt);
     const Eigen::VectorXd an = f.L.col(k);
     // The column's norm over the paper's six features (eq. 30), and over the extra ones.
-    const double norm6 = an.head(6).norm(), norm_extra = an.tail(5).norm();
+    double norm6 = 0, norm_extra = 0;
+    for (size_t i = 0; i < names.size(); ++i) (paper[i] ? norm6 : norm_extra) += an(i) * an(i);
+    norm6 = std::sqrt(norm6), norm_extra = std::sqrt(norm_extra);
     for (size_t i = 0; i < names.size(); ++i) {
-      const double ref = i < 6 ? norm6 : std::max(norm_extra, std::abs(an(i)));
+      const double ref = paper[i] ? norm6 : std::max(norm_extra, std::abs(an(i)));
       const double err = std::abs(fd(i) - an(i)) / ref;
       worst[names[i]] = std::max(worst[names[i]], err);
-      const double limit = level == 0 ? 0.01 : i < 6 ? 0.05 : 0.2;
-      EXPECT_LT(err, limit) << c.name << " black level " << level << " feature " << names[i] << " column " << k
-                           << ": fd " << fd(i) << " vs L " << an(i);
+      const double limit = level == 0 ? 0.01 : paper[i] ? 0.05 : 0.2;
+      EXPECT_LT(err, limit) << c.name << " black level " << level << " feature " << names[i]
+                            << " column " << k << ": fd " << fd(i) << " vs L " << an(i);
     }
   }
   for (const auto& [name, err] : worst) {
@@ -92,7 +104,8 @@ TEST_P(FeaturesFdTest, InteractionMatchesFiniteDifferences) {
 // Black level 0 (off) and 8 (the noise scenarios' value: its ramp, 8-16 gray levels, crosses the
 // texture's fading edge, so the mask's edge lies on the target itself).
 INSTANTIATE_TEST_SUITE_P(Poses, FeaturesFdTest,
-                         ::testing::Combine(::testing::Values(0, 1, 2), ::testing::Values(0.0, 8.0)));
+                         ::testing::Combine(::testing::Values(0, 1, 2),
+                                            ::testing::Values(0.0, 8.0)));
 
 }  // namespace
 }  // namespace pmvs

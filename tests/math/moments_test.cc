@@ -103,7 +103,7 @@ TEST(MomentsTest, EllipseMatchesClosedForm) {
   EXPECT_NEAR(in.mu(0, 2).v / (area / 4 * (A * A * s * s + B * B * c * c)), 1, 1e-3);
   EXPECT_NEAR(in.mu(1, 1).v / (area / 4 * (A * A - B * B) * s * c), 1, 1e-3);
   // alpha (eq. 31 corrected) is the major axis angle.
-  EXPECT_NEAR(FeatureRegistry().back().fn(in).v, th, 1e-3);
+  EXPECT_NEAR(FindFeature("alpha").fn(in).v, th, 1e-3);
 }
 
 TEST(MomentsTest, EightBitAndFloatAgreeAndOptionsScale) {

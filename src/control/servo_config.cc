@@ -1,0 +1,58 @@
+// The schema of the `servo` block (docs/schema.md): the keys every law shares, then each law's own
+// block (law_params.cc).
+#include "control/servo_config.h"
+
+#include <climits>
+#include <string>
+
+#include "control/servo_law.h"
+#include "schema/fields.h"
+
+namespace pmvs {
+namespace {
+
+const std::vector<std::string> kDof = {"vx", "vy", "vz", "wx", "wy", "wz"};
+
+std::vector<std::string> LawNames() {
+  std::vector<std::string> names;
+  for (const ServoLawInfo& law : ServoLawRegistry()) names.push_back(law.name);
+  return names;
+}
+
+}  // namespace
+
+void Fields(FieldVisitor& v, AdaptiveGainConfig& g) {
+  v.Bool("enabled", g.enabled);
+  v.Double("at_zero", g.at_zero, Positive());
+  v.Double("at_infinity", g.at_infinity, Positive());
+  v.Double("slope_at_zero", g.slope_at_zero, Positive());
+  v.Check(g.at_zero >= g.at_infinity, "at_zero",
+          "must be at least at_infinity (" + std::to_string(g.at_infinity) + ")");
+}
+
+void Fields(FieldVisitor& v, BorderConfig& b) {
+  v.OneOf("policy", b.policy, {"warn", "stop"});
+  v.Int("margin_px", b.margin_px, 0, INT_MAX);
+}
+
+void Fields(FieldVisitor& v, ServoConfig& s) {
+  v.OneOf("law", s.law, LawNames());
+  v.NameList("features", s.features, FeatureNames());
+  v.NameList("dof", s.dof, kDof);
+  v.Double("gain", s.gain, Positive());
+  v.Struct("adaptive_gain", s.adaptive_gain);
+  v.OneOf("interaction", s.interaction, {"desired", "current", "mean"});
+  v.Int("max_iterations", s.max_iterations, 1, INT_MAX);
+  v.Double("tolerance", s.tolerance, Positive());
+  v.Double("still_velocity", s.still_velocity, Positive());
+  v.Struct("border", s.border);
+  v.Double("lost_m00_fraction", s.lost_m00_fraction,
+           Range{0, 1, true, true, "must be a number in (0, 1)"});
+  v.Int("divergence_frames", s.divergence_frames, 1, INT_MAX);
+  v.Bool("intensity_compensation", s.intensity_compensation);
+  v.Double("black_level", s.black_level,
+           Range{0, 255, false, true, "must be a number of gray levels in [0, 255)"});
+  s.law_params.Describe(v);
+}
+
+}  // namespace pmvs
