@@ -1,14 +1,41 @@
 // Timed lighting: step, ramp and sine events on a named light, "all" (every light and the
 // headlight), "headlight" or "ambient" (the ambient colour of every light and the headlight).
-// Gains multiply the model's colours as loaded; overlapping events multiply.
+// Gains multiply the model's colours as loaded; overlapping events multiply. The scenario keys
+// (lighting_schedule.h) are described here too.
 #include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "core/error.h"
-#include "perturb/perturb_internal.h"
+#include "perturb/perturbation.h"
+#include "perturb/perturbations.h"
+#include "scenario/scenario.h"
+#include "schema/fields.h"
 
 namespace pmvs {
+namespace {
+
+// Gains multiply the model's original colours (kept at construction), so teach and run lighting
+// never compound.
+class LightingSchedule : public Perturbation {
+ public:
+  LightingSchedule(const Perturbations& p, const mjModel* m);
+  void ApplyTeach(mjModel* m, mjData* d, const TextureUpload&) override;
+  void ApplyWorld(mjModel* m, mjData* d, double t, const TextureUpload&) override;
+
+ private:
+  struct State;  // per-light gains and poses
+  void Write(mjModel* m, mjData* d, const State& s) const;
+  void Accumulate(const LightingEvent& e, int index, double weight, bool sine_phase, double t,
+                  State* s) const;
+  std::vector<int> Targets(const LightingEvent& e) const;  // light ids; -1 = headlight
+
+  std::vector<LightingEvent> run_, teach_;
+  int nlight_ = 0;
+  std::vector<float> diffuse0_, ambient0_, specular0_;  // nlight x 3
+  std::vector<double> pos0_, dir0_;                     // nlight x 3
+  float head_diffuse0_[3], head_ambient0_[3], head_specular0_[3];
+};
 
 struct LightingSchedule::State {
   // Index nlight is the headlight.
@@ -16,12 +43,10 @@ struct LightingSchedule::State {
   std::vector<Eigen::Vector3d> pos, dir;
 };
 
-namespace {
 std::string Key(bool teach, int i, const char* field) {
   return std::string("perturbations.") + (teach ? "teach_lighting." : "lighting.") +
          std::to_string(i) + "." + field;
 }
-}  // namespace
 
 LightingSchedule::LightingSchedule(const Perturbations& p, const mjModel* m)
     : run_(p.lighting), teach_(p.teach_lighting), nlight_(m->nlight) {
@@ -131,7 +156,7 @@ void LightingSchedule::Write(mjModel* m, mjData* d, const State& s) const {
   }
 }
 
-void LightingSchedule::ApplyTeach(mjModel* m, mjData* d) const {
+void LightingSchedule::ApplyTeach(mjModel* m, mjData* d, const TextureUpload&) {
   State s;
   s.diffuse.assign(nlight_ + 1, Eigen::Vector3d::Ones());
   s.ambient = s.specular = s.diffuse;
@@ -148,7 +173,7 @@ void LightingSchedule::ApplyTeach(mjModel* m, mjData* d) const {
   Write(m, d, s);
 }
 
-void LightingSchedule::Apply(mjModel* m, mjData* d, double t) const {
+void LightingSchedule::ApplyWorld(mjModel* m, mjData* d, double t, const TextureUpload&) {
   State s;
   s.diffuse.assign(nlight_ + 1, Eigen::Vector3d::Ones());
   s.ambient = s.specular = s.diffuse;
@@ -171,6 +196,51 @@ void LightingSchedule::Apply(mjModel* m, mjData* d, double t) const {
     for (int l : ids) Accumulate(e, l, w, e.kind == "sine", t, &s);
   }
   Write(m, d, s);
+}
+
+// A light event; `timed` = false for teach_lighting, whose events have no times.
+void LightFields(FieldVisitor& v, LightingEvent& e, bool timed) {
+  v.String("light", e.light,
+           [](const std::string& light) { return light.empty() ? "must name a light" : ""; });
+  v.Vector("diffuse", e.diffuse, NonNegative(), /*scalar_ok=*/true);
+  v.Vector("ambient", e.ambient, NonNegative(), /*scalar_ok=*/true);
+  v.Vector("specular", e.specular, NonNegative(), /*scalar_ok=*/true);
+  v.Vector("position", e.position, AnyFinite());
+  v.Vector("direction", e.direction, AnyFinite());
+  v.Check(!e.direction || e.direction->norm() >= 1e-9, "direction", "must not be the zero vector");
+  if (timed) {
+    v.Double("start_s", e.start_s, NonNegative());
+    v.Double("end_s", e.end_s, NonNegative());
+    v.OneOf("kind", e.kind, {"step", "ramp", "sine"});
+    v.Double("frequency_hz", e.frequency_hz, NonNegative());
+    v.Double("amplitude", e.amplitude, NonNegative());
+    v.Check(!e.end_s || *e.end_s > e.start_s, "end_s", "must be later than start_s");
+    v.Check(e.kind != "ramp" || e.end_s, "end_s", "a ramp needs end_s");
+    v.Check(e.kind != "sine" || e.frequency_hz > 0, "frequency_hz",
+            "a sine needs frequency_hz > 0");
+  }
+  v.Check(e.diffuse || e.ambient || e.specular || e.position || e.direction, "",
+          "changes nothing: give diffuse, ambient, specular, position or direction");
+}
+
+}  // namespace
+
+void LightingFields(FieldVisitor& v, const std::string& name, std::vector<LightingEvent>& events) {
+  v.ListOf(name, events, {}, [](FieldVisitor& e, LightingEvent& event, std::size_t) {
+    LightFields(e, event, /*timed=*/true);
+  });
+}
+
+void TeachLightingFields(FieldVisitor& v, const std::string& name,
+                         std::vector<LightingEvent>& events) {
+  v.ListOf(name, events, {}, [](FieldVisitor& e, LightingEvent& event, std::size_t) {
+    LightFields(e, event, /*timed=*/false);
+  });
+}
+
+// Both lists: teach_lighting's line has no mechanism of its own.
+std::unique_ptr<Perturbation> MakeLighting(const Scenario& s, mjModel* m) {
+  return std::make_unique<LightingSchedule>(s.perturbations, m);
 }
 
 }  // namespace pmvs

@@ -1,20 +1,39 @@
 // Moving occluders: the scene pre-declares mocap bodies "occluder0".."occluderN-1", each with one
 // geom of the same name (MuJoCo 2.2 cannot add bodies at run time). A used slot gets the
 // occluder's geom type, size and colour; unused slots stay far outside the view. A slot whose scene
-// declares a material "occluderN_mat" (matte: scene_plane.xml) keeps it, with the occluder's colour;
-// otherwise the geom renders without a material (MuJoCo's default specular 0.5).
+// declares a material "occluderN_mat" (matte: scene_plane.xml) keeps it, with the occluder's
+// colour; otherwise the geom renders without a material (MuJoCo's default specular 0.5).
 #include <algorithm>
 #include <string>
 
 #include "core/error.h"
-#include "perturb/perturb_internal.h"
+#include "perturb/perturbation.h"
+#include "perturb/perturbations.h"
+#include "scenario/scenario.h"
+#include "schema/fields.h"
 
 namespace pmvs {
 namespace {
+
 const double kHidden[3] = {0.0, 0.0, -1000.0};  // far beyond zfar, below the floor
 std::string SlotName(int i) { return "occluder" + std::to_string(i); }
-}  // namespace
 
+// The occluders in the mocap slots "occluder0".."occluderN-1" of the scene: hidden for the desired
+// image, along their paths during the run (unused slots hidden).
+class OccluderSet : public Perturbation {
+ public:
+  OccluderSet(const std::vector<Occluder>& occluders, mjModel* m);
+  void ApplyTeach(mjModel* m, mjData* d, const TextureUpload&) override;
+  void ApplyWorld(mjModel* m, mjData* d, double t, const TextureUpload&) override;
+  static int CountSlots(const mjModel* m);
+
+ private:
+  void Place(mjModel* m, mjData* d, int slot, const double pos[3]) const;
+  std::vector<Occluder> occluders_;
+  std::vector<int> body_, geom_, mocap_;
+};
+
+// Linear interpolation along a path, held at the ends.
 Eigen::Vector3d PathPosition(const std::vector<OccluderWaypoint>& path, double t) {
   if (path.empty()) return Eigen::Vector3d(kHidden[0], kHidden[1], kHidden[2]);
   if (t <= path.front().t_s) return path.front().position_m;
@@ -31,7 +50,8 @@ int OccluderSet::CountSlots(const mjModel* m) {
   int n = 0;
   while (true) {
     const int b = mj_name2id(m, mjOBJ_BODY, SlotName(n).c_str());
-    if (b < 0 || m->body_mocapid[b] < 0 || mj_name2id(m, mjOBJ_GEOM, SlotName(n).c_str()) < 0) break;
+    if (b < 0 || m->body_mocapid[b] < 0 || mj_name2id(m, mjOBJ_GEOM, SlotName(n).c_str()) < 0)
+      break;
     ++n;
   }
   return n;
@@ -54,8 +74,9 @@ OccluderSet::OccluderSet(const std::vector<Occluder>& occluders, mjModel* m)
   for (size_t i = 0; i < occluders.size(); ++i) {
     const Occluder& o = occluders[i];
     const int g = geom_[i];
-    m->geom_type[g] = o.shape == "sphere" ? mjGEOM_SPHERE
-                      : o.shape == "cylinder" ? mjGEOM_CYLINDER : mjGEOM_BOX;
+    m->geom_type[g] = o.shape == "sphere"     ? mjGEOM_SPHERE
+                      : o.shape == "cylinder" ? mjGEOM_CYLINDER
+                                              : mjGEOM_BOX;
     for (int c = 0; c < 3; ++c) m->geom_size[3 * g + c] = o.size(c);
     for (int c = 0; c < 4; ++c) m->geom_rgba[4 * g + c] = static_cast<float>(o.rgba(c));
     m->geom_rbound[g] = o.size.norm();
@@ -77,11 +98,11 @@ void OccluderSet::Place(mjModel* m, mjData* d, int slot, const double pos[3]) co
   }
 }
 
-void OccluderSet::Hide(mjModel* m, mjData* d) const {
+void OccluderSet::ApplyTeach(mjModel* m, mjData* d, const TextureUpload&) {
   for (size_t i = 0; i < body_.size(); ++i) Place(m, d, static_cast<int>(i), kHidden);
 }
 
-void OccluderSet::Apply(mjModel* m, mjData* d, double t) const {
+void OccluderSet::ApplyWorld(mjModel* m, mjData* d, double t, const TextureUpload&) {
   for (size_t i = 0; i < body_.size(); ++i) {
     if (i < occluders_.size()) {
       const Eigen::Vector3d p = PathPosition(occluders_[i].path, t);
@@ -90,6 +111,38 @@ void OccluderSet::Apply(mjModel* m, mjData* d, double t) const {
       Place(m, d, static_cast<int>(i), kHidden);
     }
   }
+}
+
+void WaypointFields(FieldVisitor& v, std::vector<OccluderWaypoint>& path, std::size_t i) {
+  OccluderWaypoint& w = path[i];
+  v.Double("t_s", w.t_s, NonNegative());
+  v.Vector("position_m", w.position_m, AnyFinite());
+  v.Require("position_m", "is required");
+  v.Check(i == 0 || w.t_s > path[i - 1].t_s, "t_s", "must be later than the previous waypoint's");
+}
+
+void OccluderFields(FieldVisitor& v, Occluder& o) {
+  v.OneOf("shape", o.shape, {"box", "sphere", "cylinder"});
+  v.Vector("size", o.size, Positive());
+  v.Vector("rgba", o.rgba, Fraction());
+  ListRule waypoints;
+  waypoints.min_items = 1;
+  waypoints.required = true;
+  waypoints.too_few = "needs at least one waypoint {t_s, position_m}";
+  v.ListOf("path", o.path, waypoints, [&](FieldVisitor& p, OccluderWaypoint&, std::size_t i) {
+    WaypointFields(p, o.path, i);
+  });
+}
+
+}  // namespace
+
+void OccluderFields(FieldVisitor& v, const std::string& name, std::vector<Occluder>& occluders) {
+  v.ListOf(name, occluders, {},
+           [](FieldVisitor& o, Occluder& occluder, std::size_t) { OccluderFields(o, occluder); });
+}
+
+std::unique_ptr<Perturbation> MakeOccluders(const Scenario& s, mjModel* m) {
+  return std::make_unique<OccluderSet>(s.perturbations.occluders, m);
 }
 
 }  // namespace pmvs

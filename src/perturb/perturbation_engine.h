@@ -1,14 +1,15 @@
 // The scheduled perturbations of a run (docs/robustness.md; scenario key `perturbations`,
-// documented in scenarios/README.md). The run loop calls these hooks and nothing else, so every
-// mechanism lives under src/perturb/:
+// documented in scenarios/README.md). The run loop calls these hooks and nothing else; the engine
+// holds one mechanism per line of perturbation_list.inc (perturbation.h), so every mechanism
+// lives under src/perturb/, one file each:
 //   world side (what the camera really sees): lighting, material, occluders, static occlusion;
 //   sensor side (what the image becomes): noise, quantisation, blur, vignetting, latency;
 //   controller side (what the law believes): calibration errors.
 #pragma once
+#include <mujoco/mujoco.h>
+
 #include <functional>
 #include <memory>
-
-#include <mujoco/mujoco.h>
 
 #include "core/image.h"
 #include "core/intrinsics.h"

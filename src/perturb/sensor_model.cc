@@ -3,17 +3,40 @@
 // (rounding and clipping to 0..255), then a latency queue of k frames.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <deque>
+#include <random>
 
-#include "perturb/perturb_internal.h"
+#include "perturb/perturbation.h"
+#include "perturb/perturbations.h"
+#include "scenario/scenario.h"
+#include "schema/fields.h"
 
 namespace pmvs {
+namespace {
+
+// Blur, vignetting, noise, quantisation, latency, in that order.
+class SensorModel : public Perturbation {
+ public:
+  explicit SensorModel(const SensorPerturbation& p);
+  void ProcessImage(GrayImage* image, int) override { *image = Process(*image); }
+
+ private:
+  GrayImage Process(const GrayImage& rendered);
+  bool identity() const;
+  SensorPerturbation p_;
+  std::mt19937_64 rng_;
+  std::deque<GrayImage> queue_;
+  GrayImage vignette_;  // per-pixel factor, built for the first image size
+};
 
 GrayImage GaussianBlur(const GrayImage& in, double sigma) {
   if (!(sigma > 0)) return in;
   const int r = std::max(1, static_cast<int>(std::ceil(3 * sigma)));
   std::vector<float> k(2 * r + 1);
   double sum = 0;
-  for (int i = -r; i <= r; ++i) sum += k[i + r] = static_cast<float>(std::exp(-0.5 * i * i / (sigma * sigma)));
+  for (int i = -r; i <= r; ++i)
+    sum += k[i + r] = static_cast<float>(std::exp(-0.5 * i * i / (sigma * sigma)));
   for (float& v : k) v = static_cast<float>(v / sum);
   const int H = in.rows(), W = in.cols();
   GrayImage tmp(H, W), out(H, W);
@@ -79,6 +102,23 @@ GrayImage SensorModel::Process(const GrayImage& rendered) {
   queue_.push_back(std::move(img));
   while (static_cast<int>(queue_.size()) > p_.latency_frames + 1) queue_.pop_front();
   return queue_.front();  // k frames old (the first frame until k frames have passed)
+}
+
+}  // namespace
+
+void SensorFields(FieldVisitor& v, const std::string& name, SensorPerturbation& s) {
+  v.Map(name, [&](FieldVisitor& m) {
+    m.Double("noise_sigma", s.noise_sigma, NonNegative());
+    m.Bool("quantize", s.quantize);
+    m.Double("blur_sigma_px", s.blur_sigma_px, NonNegative());
+    m.Double("vignetting", s.vignetting, Fraction());
+    m.Int("latency_frames", s.latency_frames, 0, 1000);
+    m.Int("seed", s.seed, 0, INT32_MAX);
+  });
+}
+
+std::unique_ptr<Perturbation> MakeSensor(const Scenario& s, mjModel*) {
+  return std::make_unique<SensorModel>(s.perturbations.sensor);
 }
 
 }  // namespace pmvs

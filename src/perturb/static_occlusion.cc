@@ -6,14 +6,41 @@
 #include <cstring>
 
 #include "core/error.h"
-#include "perturb/perturb_internal.h"
+#include "perturb/perturbation.h"
+#include "perturb/perturbations.h"
+#include "scenario/scenario.h"
+#include "schema/fields.h"
 
 namespace pmvs {
+namespace {
+
+// Painted during the run, original in the desired image.
+class TexturePainter : public Perturbation {
+ public:
+  TexturePainter(const std::vector<StaticOcclusion>& rects, const mjModel* m);
+  void ApplyTeach(mjModel* m, mjData*, const TextureUpload& upload) override {
+    Upload(Set(m, false), upload);
+  }
+  void ApplyWorld(mjModel* m, mjData*, double, const TextureUpload& upload) override {
+    Upload(Set(m, true), upload);
+  }
+
+ private:
+  // Returns the texture id to re-upload, or -1 when unchanged.
+  int Set(mjModel* m, bool painted);
+  static void Upload(int texid, const TextureUpload& upload) {
+    if (texid >= 0 && upload) upload(texid);
+  }
+  int texid_ = -1;
+  bool painted_ = false;
+  std::vector<unsigned char> original_, occluded_;
+};
 
 TexturePainter::TexturePainter(const std::vector<StaticOcclusion>& rects, const mjModel* m) {
   if (rects.empty()) return;
   texid_ = mj_name2id(m, mjOBJ_TEXTURE, "target_tex");
-  if (texid_ < 0) throw InputError("perturbations.static_occlusion: the scene has no texture 'target_tex'");
+  if (texid_ < 0)
+    throw InputError("perturbations.static_occlusion: the scene has no texture 'target_tex'");
   const int w = m->tex_width[texid_], h = m->tex_height[texid_];
   const unsigned char* rgb = m->tex_rgb + m->tex_adr[texid_];
   original_.assign(rgb, rgb + 3 * static_cast<size_t>(w) * h);
@@ -37,6 +64,28 @@ int TexturePainter::Set(mjModel* m, bool painted) {
   std::memcpy(m->tex_rgb + m->tex_adr[texid_], src.data(), src.size());
   painted_ = painted;
   return texid_;
+}
+
+void RectFields(FieldVisitor& v, StaticOcclusion& s) {
+  v.Require("rect_uv", "is required: [u0, v0, u1, v1]");
+  v.Vector("rect_uv", s.rect_uv, Fraction());
+  v.Check(s.rect_uv[2] > s.rect_uv[0] && s.rect_uv[3] > s.rect_uv[1], "rect_uv",
+          "must have u0 < u1 and v0 < v1");
+  v.Double("gray", s.gray, Range{0, 255, false, false, "must be a number in [0, 255]"});
+}
+
+}  // namespace
+
+void StaticOcclusionFields(FieldVisitor& v, const std::string& name,
+                           std::vector<StaticOcclusion>& rects) {
+  ListRule one_or_many;
+  one_or_many.single_map_ok = true;  // one rectangle as a map, or several as a list of maps
+  v.ListOf(name, rects, one_or_many,
+           [](FieldVisitor& r, StaticOcclusion& rect, std::size_t) { RectFields(r, rect); });
+}
+
+std::unique_ptr<Perturbation> MakeStaticOcclusion(const Scenario& s, mjModel* m) {
+  return std::make_unique<TexturePainter>(s.perturbations.static_occlusion, m);
 }
 
 }  // namespace pmvs

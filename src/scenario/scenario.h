@@ -12,6 +12,7 @@
 
 #include "control/servo_config.h"
 #include "core/pose.h"
+#include "perturb/perturbations.h"
 
 namespace pmvs {
 
@@ -52,88 +53,6 @@ struct RobotConfig {
   double damping = 1e-3;  // damped least squares on the Jacobian
 };
 
-// ---- Perturbations (their mechanisms live in src/perturb; docs/robustness.md) ----
-
-// A light change. Gains multiply the light's colour in the model; a scalar gain applies to R, G
-// and B alike. step: the values hold from start_s to end_s (or forever); ramp: they go linearly
-// from the model's values at start_s to these at end_s; sine: gain(t) = g (1 + amplitude
-// sin(2 pi frequency_hz (t - start_s))) between start_s and end_s.
-struct LightingEvent {
-  std::string light = "all";  // a light's name in the model, "all", "headlight" or "ambient"
-  double start_s = 0.0;
-  std::optional<double> end_s;
-  std::string kind = "step";  // "step", "ramp" or "sine"
-  std::optional<Eigen::Vector3d> diffuse;
-  std::optional<Eigen::Vector3d> ambient;
-  std::optional<Eigen::Vector3d> specular;
-  std::optional<Eigen::Vector3d> position;   // world frame, metres
-  std::optional<Eigen::Vector3d> direction;  // world frame; the lighting normalises it
-  double frequency_hz = 0.0;
-  double amplitude = 0.0;
-};
-
-// Target material, MuJoCo's units (each in [0, 1]); unset = the model's value.
-struct MaterialPerturbation {
-  std::optional<double> specular;
-  std::optional<double> shininess;
-  std::optional<double> reflectance;
-};
-
-struct OccluderWaypoint {
-  double t_s = 0.0;
-  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // world frame
-};
-
-// A moving body between camera and target; its position is interpolated linearly along the path
-// and held at the ends.
-struct Occluder {
-  std::string shape = "box";  // "box", "sphere" or "cylinder" (MuJoCo geom size semantics)
-  Eigen::Vector3d size = Eigen::Vector3d::Constant(0.05);
-  Eigen::Vector4d rgba = Eigen::Vector4d(0.5, 0.5, 0.5, 1.0);
-  std::vector<OccluderWaypoint> path;  // t_s strictly increasing, at least one
-};
-
-// A rectangle of the texture painted over for the whole run (but not in the desired image).
-struct StaticOcclusion {
-  Eigen::Vector4d rect_uv = Eigen::Vector4d(0.0, 0.0, 0.0, 0.0);  // u0 v0 u1 v1, texture fraction
-  double gray = 0.0;                                              // 0..255
-};
-
-struct SensorPerturbation {
-  double noise_sigma = 0.0;    // additive Gaussian noise, gray levels (0..255 scale)
-  bool quantize = false;       // round to 8 bits after noise
-  double blur_sigma_px = 0.0;  // Gaussian blur
-  double vignetting = 0.0;     // fractional darkening at the image corners, 0..1
-  int latency_frames = 0;      // the law sees the image this many frames late
-  std::uint64_t seed = 1;
-};
-
-// Errors in what the controller believes, not in the simulated world.
-struct CalibrationPerturbation {
-  double fx_scale = 1.0;
-  double fy_scale = 1.0;
-  double cx_offset_px = 0.0;
-  double cy_offset_px = 0.0;
-  double zstar_scale = 1.0;
-  Eigen::Vector3d hand_eye_rotation_deg = Eigen::Vector3d::Zero();
-};
-
-struct RobotPerturbation {
-  std::optional<double> joint_velocity_saturation;  // rad/s (or m/s) cap on every joint
-  std::optional<double> control_rate_hz;            // commands updated at this rate instead
-};
-
-struct Perturbations {
-  std::vector<LightingEvent> lighting;
-  std::vector<LightingEvent> teach_lighting;  // times unused: applies to the desired image
-  std::optional<MaterialPerturbation> material;
-  std::vector<Occluder> occluders;
-  std::vector<StaticOcclusion> static_occlusion;  // a map or a list of maps in YAML
-  SensorPerturbation sensor;
-  CalibrationPerturbation calibration;
-  RobotPerturbation robot;
-};
-
 struct OutputConfig {
   std::string dir;       // default "runs/<name>", relative to the working directory
   int frame_every = 10;  // save every n-th frame; 0 = only initial, desired and final
@@ -144,7 +63,7 @@ struct OutputConfig {
 struct Scenario {
   std::string name;  // default: the file's stem ("default" for the built-in scenario)
   std::string description;
-  std::string scene = "models/scene_plane.xml";  // absolute after parsing (known to exist)
+  std::string scene = "models/scene_plane.xml";   // absolute after parsing (known to exist)
   std::string texture = "textures/graffiti.png";  // absolute after parsing (known to exist)
   CameraConfig camera;
   TargetConfig target;
@@ -161,20 +80,14 @@ struct Scenario {
   std::vector<std::string> sets;  // the --set overrides applied, in order
 };
 
-// The schema: every key of each struct, once (scenario_fields.cc, scenario_fields_perturbations.cc).
+// The schema: every key of each struct, once (scenario_fields.cc; the servo block's in
+// control/servo_config.cc, the perturbations' in src/perturb, one file each).
 void Fields(FieldVisitor& v, CameraConfig& c);
 void Fields(FieldVisitor& v, TargetConfig& t);
 void Fields(FieldVisitor& v, DesiredConfig& d);
 void Fields(FieldVisitor& v, InitialConfig& i);
 void Fields(FieldVisitor& v, PhysicsConfig& p);
 void Fields(FieldVisitor& v, RobotConfig& r);
-void Fields(FieldVisitor& v, MaterialPerturbation& m);
-void Fields(FieldVisitor& v, Occluder& o);
-void Fields(FieldVisitor& v, StaticOcclusion& s);
-void Fields(FieldVisitor& v, SensorPerturbation& s);
-void Fields(FieldVisitor& v, CalibrationPerturbation& c);
-void Fields(FieldVisitor& v, RobotPerturbation& r);
-void Fields(FieldVisitor& v, Perturbations& p);
 void Fields(FieldVisitor& v, OutputConfig& o);
 void Fields(FieldVisitor& v, Scenario& s);
 

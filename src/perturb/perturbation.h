@@ -1,0 +1,42 @@
+// One perturbation's mechanism, built from its line in perturbation_list.inc. The engine
+// (perturbation_engine.h) holds one per line and calls each hook of each, in the list's order; a
+// hook does nothing unless the mechanism overrides it.
+#pragma once
+#include <mujoco/mujoco.h>
+
+#include <functional>
+#include <memory>
+
+#include "core/image.h"
+#include "core/intrinsics.h"
+#include "core/pose.h"
+
+namespace pmvs {
+
+struct Scenario;
+
+// Re-uploads a texture a mechanism changed in mjModel to the GL context (Renderer::UploadTexture).
+using TextureUpload = std::function<void(int texid)>;
+
+class Perturbation {
+ public:
+  virtual ~Perturbation() = default;
+  // World side: before the desired image is rendered, and before each frame at simulated time t.
+  virtual void ApplyTeach(mjModel* m, mjData* d, const TextureUpload& upload) {}
+  virtual void ApplyWorld(mjModel* m, mjData* d, double t, const TextureUpload& upload) {}
+  // Sensor side: the rendered gray image (0..255) becomes what the sensor delivers.
+  virtual void ProcessImage(GrayImage* image, int iteration) {}
+  // Controller side: what the law believes (intrinsics, Z*, the frame of its twist).
+  virtual void ControllerIntrinsics(Intrinsics* k) const {}
+  virtual void ControllerZstar(double* zstar) const {}
+  virtual void ControllerTwistToCamera(Vector6d* v) const {}
+  // Robot side: the camera twist that reaches the joints at this frame.
+  virtual void HoldCommand(Vector6d* v, int iteration) {}
+};
+
+// make(scenario, model) of a list line: the mechanism, or nullptr when it has nothing to do during
+// the run (a model-side setting applied at once, or a key another line's mechanism reads). May
+// edit the model and throw InputError naming the key (an unknown light, too many occluders).
+using PerturbationFactory = std::unique_ptr<Perturbation> (*)(const Scenario& s, mjModel* m);
+
+}  // namespace pmvs
