@@ -1,6 +1,8 @@
 // Test helpers for the schema (schema/fields.h): where a key path sits in the JSON dump, and
 // whether a Markdown file documents a key.
 #pragma once
+#include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <map>
 #include <regex>
@@ -35,7 +37,7 @@ class DocSections {
     std::string line;
     // (level, prefixes) of the headings enclosing the current line.
     std::vector<std::pair<int, std::vector<std::string>>> stack = {{0, {""}}};
-    sections_.push_back({{""}, {}});
+    sections_.push_back({{""}, {}, {}});
     const std::regex tick("`([^`]+)`");
     while (std::getline(in, line)) {
       std::vector<std::string> names;
@@ -51,9 +53,10 @@ class DocSections {
           for (const std::string& n : names) prefixes.push_back(p.empty() ? n : p + "." + n);
         }
         stack.push_back({static_cast<int>(level), prefixes});
-        sections_.push_back({prefixes, {}});
+        sections_.push_back({prefixes, {}, {}});
         continue;
       }
+      sections_.back().text += line + "\n";
       sections_.back().tokens.insert(names.begin(), names.end());
     }
   }
@@ -80,10 +83,27 @@ class DocSections {
     return false;
   }
 
+  // The ```yaml blocks directly under the heading that names `key_path`.
+  std::vector<std::string> YamlBlocks(const std::string& key_path) const {
+    std::vector<std::string> out;
+    for (const Section& s : sections_) {
+      if (std::find(s.prefixes.begin(), s.prefixes.end(), key_path) == s.prefixes.end()) continue;
+      std::size_t at = 0;
+      while ((at = s.text.find("```yaml\n", at)) != std::string::npos) {
+        const std::size_t begin = at + 8, end = s.text.find("```", begin);
+        if (end == std::string::npos) break;
+        out.push_back(s.text.substr(begin, end - begin));
+        at = end + 3;
+      }
+    }
+    return out;
+  }
+
  private:
   struct Section {
     std::vector<std::string> prefixes;
     std::set<std::string> tokens;
+    std::string text;
   };
   static std::string Strip(std::string s) {
     for (std::size_t i; (i = s.find("[]")) != std::string::npos;) s.erase(i, 2);
@@ -101,5 +121,28 @@ class DocSections {
   }
   std::vector<Section> sections_;
 };
+
+// The line of a Markdown table whose first cell is `first_cell` (in backquotes); "" if none.
+inline std::string TableRow(const std::string& path, const std::string& first_cell) {
+  std::ifstream in(path);
+  const std::string start = "| `" + first_cell + "`";
+  for (std::string line; std::getline(in, line);) {
+    if (line.compare(0, start.size(), start) == 0) return line;
+  }
+  return "";
+}
+
+// True when `word` appears in text as a whole word (letters, digits and '_' around it break it).
+inline bool HasWord(const std::string& text, const std::string& word) {
+  const auto is_word = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+  };
+  for (std::size_t at = text.find(word); at != std::string::npos; at = text.find(word, at + 1)) {
+    const bool left = at == 0 || !is_word(text[at - 1]);
+    const bool right = at + word.size() == text.size() || !is_word(text[at + word.size()]);
+    if (left && right) return true;
+  }
+  return false;
+}
 
 }  // namespace pmvs::test
