@@ -49,6 +49,20 @@ if(VISP_FOUND)
     get_filename_component(name ${src} NAME_WE)
     target_include_directories(${name} PRIVATE ${VISP_INCLUDE_DIRS})
   endforeach()
+  # ViSP's own closed loop (tests/reference/visp_closed_loop.*) against pmvs's free camera from
+  # the same poses: labels visp and gl (pmvs renders with MuJoCo). visp_reference is the same
+  # loop as a command, for comparisons over many poses (scripts/visp-reference).
+  add_library(visp_reference STATIC ${CMAKE_CURRENT_SOURCE_DIR}/reference/visp_closed_loop.cc)
+  target_include_directories(visp_reference PUBLIC ${VISP_INCLUDE_DIRS}
+    ${CMAKE_CURRENT_SOURCE_DIR}/reference)
+  target_link_libraries(visp_reference PUBLIC pmvs_math ${VISP_LIBRARIES})
+  add_executable(visp_reference_cli ${CMAKE_CURRENT_SOURCE_DIR}/reference/visp_reference_main.cc)
+  set_target_properties(visp_reference_cli PROPERTIES OUTPUT_NAME visp_reference
+    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+  target_link_libraries(visp_reference_cli PRIVATE visp_reference)
+  target_compile_definitions(visp_reference_cli PRIVATE
+    PMVS_TEXTURE_DIR="${PROJECT_SOURCE_DIR}/textures")
+  pmvs_add_tests(reference "visp;gl" "pmvs_sim;visp_reference" ON)
 else()
   message(WARNING "ViSP not found: the ViSP reference tests are not built")
 endif()

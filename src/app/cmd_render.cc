@@ -35,6 +35,9 @@ int Render(const RenderArgs& a) {
                                                                     : LoadScenario(a.input, sets);
   std::unique_ptr<ServoWorld> w = CreateServoWorld(sc);
   if (!a.joints.empty()) {
+    if (w->m()->nq < 6) {
+      throw InputError("--joints: robot.model " + sc.robot.model + " has no joints (use --camera-pose)");
+    }
     for (int i = 0; i < 6; ++i) w->d()->qpos[i] = a.joints[i];
     mj_forward(w->m(), w->d());
   } else if (!a.camera_pose.empty()) {

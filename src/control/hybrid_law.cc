@@ -29,11 +29,14 @@ class HybridLaw : public ServoLaw {
   explicit HybridLaw(const ServoConfig& c)
       : p_(c.law_params.Get<HybridParams>()),
         moments_(MakeMomentsLaw(c)),
-        luminance_(MakeLuminanceLaw(c)) {}
+        luminance_(MakeLuminanceLaw(c)) {
+    if (p_.switch_image_error > 0) probe_ = MakeLuminanceLaw(c);
+  }
 
   void Teach(const GrayImage& desired, const Intrinsics& k, const Plane& plane) override {
     moments_->Teach(desired, k, plane);
     luminance_->Teach(desired, k, plane);
+    if (probe_) probe_->Teach(desired, k, plane);
   }
 
   ServoCommand Step(const ServoFrame& f) override {
@@ -41,9 +44,10 @@ class HybridLaw : public ServoLaw {
     if (switch_iteration_ < 0 && m.status == LawStatus::kOk) {
       const bool by_features = m.error_norm < p_.switch_feature_error;
       bool by_image = false;
-      if (p_.switch_image_error > 0) {
-        by_image = luminance_->Step(f).error_norm < p_.switch_image_error;
-      }
+      // The RMS image error comes from a second luminance law that only measures: stepping the
+      // controlling one would use up its Levenberg-Marquardt mu schedule during the moments
+      // phase, so that it would start with mu_final instead of mu_initial.
+      if (probe_) by_image = probe_->Step(f).error_norm < p_.switch_image_error;
       if (by_features || by_image) switch_iteration_ = f.iteration;
     }
     if (switch_iteration_ < 0) return m;
@@ -66,7 +70,7 @@ class HybridLaw : public ServoLaw {
 
  private:
   HybridParams p_;
-  std::unique_ptr<ServoLaw> moments_, luminance_;
+  std::unique_ptr<ServoLaw> moments_, luminance_, probe_;
   int switch_iteration_ = -1;
 };
 

@@ -25,6 +25,9 @@ double TargetPercentile90(const GrayImage& I) {
 
 MomentFeatureLaw::MomentFeatureLaw(const ServoConfig& c) : config_(c), mask_(DofMask(c.dof)) {
   for (const std::string& f : c.features) FindFeature(f);  // unknown names fail early
+  if (c.alpha != "half_turn" && c.alpha != "full_turn") {
+    throw InputError("servo.alpha: '" + c.alpha + "' is not one of half_turn, full_turn");
+  }
   if (c.interaction != "desired" && c.interaction != "current" && c.interaction != "mean") {
     throw InputError("servo.interaction: '" + c.interaction +
                      "' is not one of desired, current, mean");
@@ -40,7 +43,16 @@ void MomentFeatureLaw::Teach(const GrayImage& taught, const Intrinsics& k, const
   const Moments m = ImageMoments(desired, k);
   if (!(m(0, 0) > 0)) throw MathError("the desired image has no intensity (m00 = 0)");
   area_star_ = m(0, 0);
-  s_star_ = StackFeatures(config_.features, Jets(m, plane, zstar_, area_star_));
+  if (config_.alpha == "full_turn") {
+    alpha_reference_ = MakeAlphaReference(Jets(m, plane, zstar_, area_star_));
+  }
+  s_star_ = StackFeatures(config_.features, Input(m, plane));
+}
+
+FeatureInput MomentFeatureLaw::Input(const Moments& m, const Plane& plane) const {
+  FeatureInput in = Jets(m, plane, zstar_, area_star_);
+  in.alpha_reference = alpha_reference_;
+  return in;
 }
 
 ServoCommand MomentFeatureLaw::Step(const ServoFrame& f) {
@@ -75,7 +87,7 @@ ServoCommand MomentFeatureLaw::Step(const ServoFrame& f) {
   }
   const bool need_current = config_.interaction != "desired";
   const Plane plane = need_current && f.true_plane ? *f.true_plane : Plane{0, 0, 1 / zstar_};
-  const FeatureVector s = StackFeatures(config_.features, Jets(m, plane, zstar_, area_star_));
+  const FeatureVector s = StackFeatures(config_.features, Input(m, plane));
   out.s = s.s;
   out.e = FeatureError(s, s_star_);
   out.error_norm = out.e.norm();

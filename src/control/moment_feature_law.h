@@ -34,7 +34,11 @@ class MomentFeatureLaw : public ServoLaw {
  private:
   ServoConfig config_;
   std::array<bool, 6> mask_;
+  // Builds the features' input with the law's taught state (full-turn alpha's reference).
+  FeatureInput Input(const Moments& m, const Plane& plane) const;
+
   double zstar_ = 1, area_star_ = 0, p90_star_ = 0;
+  std::optional<AlphaReference> alpha_reference_;  // servo.alpha full_turn: of the taught image
   FeatureVector s_star_;
 };
 

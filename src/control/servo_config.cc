@@ -35,6 +35,19 @@ void Fields(FieldVisitor& v, BorderConfig& b) {
   v.Int("margin_px", b.margin_px, 0, INT_MAX);
 }
 
+void Fields(FieldVisitor& v, StopConfig& c) {
+  const Range fraction{0, 1, true, true, "must be a number in (0, 1)"};
+  v.Int("settle_frames", c.settle_frames, 0, INT_MAX);
+  v.Double("settle_fraction", c.settle_fraction, fraction);
+  v.Double("settle_velocity", c.settle_velocity, Positive());
+  v.Int("no_progress_frames", c.no_progress_frames, 0, INT_MAX);
+  v.Double("progress_fraction", c.progress_fraction, fraction);
+  v.Double("min_plane_distance_m", c.min_plane_distance_m, NonNegative());
+  v.Int("joint_limit_frames", c.joint_limit_frames, 1, INT_MAX);
+  v.Int("growth_frames", c.growth_frames, 0, INT_MAX);
+  v.Double("growth_factor", c.growth_factor, NonNegative());
+}
+
 void Fields(FieldVisitor& v, ServoConfig& s) {
   v.OneOf("law", s.law, LawNames());
   v.NameList("features", s.features, FeatureNames());
@@ -48,7 +61,8 @@ void Fields(FieldVisitor& v, ServoConfig& s) {
   v.Struct("border", s.border);
   v.Double("lost_m00_fraction", s.lost_m00_fraction,
            Range{0, 1, true, true, "must be a number in (0, 1)"});
-  v.Int("divergence_frames", s.divergence_frames, 1, INT_MAX);
+  v.Struct("stop", s.stop);
+  v.OneOf("alpha", s.alpha, {"half_turn", "full_turn"});
   v.Bool("intensity_compensation", s.intensity_compensation);
   v.Double("black_level", s.black_level,
            Range{0, 255, false, true, "must be a number of gray levels in [0, 255)"});

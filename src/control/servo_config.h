@@ -26,6 +26,31 @@ struct BorderConfig {
   int margin_px = 2;
 };
 
+// When the run loop stops a run (src/loop/stop_policy.h; docs/stop_rules.md). Each rule is
+// evidence that the run has ended: arrived (tolerance, settled), cannot see the target (lost,
+// plane crossed), is blocked (joint limit) or makes no progress. The two growth rules are the
+// older heuristics, off by default because they stop runs that recover.
+struct StopConfig {
+  // settled: over the last settle_frames frames the mean |e| of the second half is not
+  // settle_fraction below that of the first half, and the camera's net motion over the window
+  // (m plus rad, divided by its duration) is below settle_velocity. 0 = off.
+  int settle_frames = 100;
+  double settle_fraction = 0.01;
+  double settle_velocity = 1e-4;
+  // stalled: the smallest |e| of the last no_progress_frames frames is not progress_fraction
+  // below the smallest before them (and the run has not settled). 0 = off.
+  int no_progress_frames = 300;
+  double progress_fraction = 0.01;
+  // plane_crossed: the optical centre is closer to the target plane than this, or behind it.
+  double min_plane_distance_m = 0.01;
+  // joint_limit: a joint held at a position limit against the command this many frames in a row.
+  int joint_limit_frames = 1;
+  // diverged (older rules): |e| grew for growth_frames consecutive frames, or exceeded
+  // growth_factor times its first value. 0 = off.
+  int growth_frames = 0;
+  double growth_factor = 0;
+};
+
 struct ServoConfig {
   std::string law = "moments";  // a name in the control laws' registry (law_list.inc)
   std::vector<std::string> features = PaperFeatureNames();  // from the feature registry
@@ -38,7 +63,11 @@ struct ServoConfig {
   double still_velocity = 1e-4;  // |v| below which the camera counts as nearly still
   BorderConfig border;
   double lost_m00_fraction = 0.2;  // target lost when m00 < fraction * m00*
-  int divergence_frames = 30;      // frames of growing error before the run is called diverged
+  StopConfig stop;
+  // Moment laws: alpha on (-pi/2, pi/2] with errors modulo pi (half_turn, eq. 31), or on
+  // (-pi, pi] with errors modulo 2 pi (full_turn: the branch picked from the third-order moments
+  // against the taught image's, ViSP's rule; docs/alpha_full_turn.md).
+  std::string alpha = "half_turn";
   // Moments law: estimate a global intensity gain between the desired and current images (ratio of
   // the 90th percentiles of the non-background pixels) and divide it out before the moments.
   bool intensity_compensation = false;
@@ -51,6 +80,7 @@ struct ServoConfig {
 
 void Fields(FieldVisitor& v, AdaptiveGainConfig& g);
 void Fields(FieldVisitor& v, BorderConfig& b);
+void Fields(FieldVisitor& v, StopConfig& c);
 void Fields(FieldVisitor& v, ServoConfig& s);
 
 }  // namespace pmvs

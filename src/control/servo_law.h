@@ -1,7 +1,7 @@
 // The servo-law plugin interface. A law is taught the desired image, then turns each camera image
 // into a camera twist v_c (CV camera frame, docs/domain.md, "Frames"). Laws are listed in
 // control/law_list.inc; adding one is one file, one line there and one test. The run loop installs
-// the chosen law's output as MuJoCo's mjcb_control (loop/control_callback.h).
+// the chosen law's output as MuJoCo's mjcb_control (robot/control_callback.h).
 #pragma once
 #include <Eigen/Core>
 #include <memory>

@@ -3,6 +3,8 @@
 // features/feature_list.inc; adding one is one file, one line there and one test.
 #pragma once
 #include <Eigen/Core>
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,12 +15,23 @@
 
 namespace pmvs {
 
+// What full-turn alpha keeps of the taught image: its half-turn alpha and its third-order centred
+// moments (mu30, mu21, mu12, mu03), the reference ViSP's vpMomentAlpha takes.
+struct AlphaReference {
+  double alpha = 0;
+  std::array<double, 4> mu3{};
+};
+
 // Everything a moment feature may read. m and mu hold orders 0..3 as jets.
 struct FeatureInput {
   MomentJets m{0};       // raw moments m_pq with L_mpq (eq. 29)
   MomentJets mu{0};      // centred moments mu_pq
   double zstar = 1;      // Z*, the desired depth (eq. 30)
   double area_star = 0;  // a* = m00 of the desired image (eq. 30); 0 means use this image's own
+  // Full-turn alpha (docs/alpha_full_turn.md): the taught image's orientation. Unset = half
+  // turn, alpha on (-pi/2, pi/2] as eq. (31) gives it.
+  std::optional<AlphaReference> alpha_reference;
+  bool full_turn() const { return alpha_reference.has_value(); }
 };
 
 // The raw-moment order features need: third-order centred moments (sx, sy, alpha's sign), plus
@@ -33,7 +46,7 @@ using FeatureFn = Jet (*)(const FeatureInput&);
 struct FeatureInfo {
   std::string name;
   FeatureFn fn;
-  bool is_angle;  // errors are wrapped to [-pi/2, pi/2) (alpha has period pi)
+  bool is_angle;  // errors are wrapped: period pi (alpha, eq. 31), 2 pi with full-turn alpha
 };
 
 // Every registered feature, in the order of feature_list.inc.
@@ -51,10 +64,14 @@ struct FeatureVector {
   std::vector<std::string> names;
   Eigen::VectorXd s;
   Eigen::MatrixXd L;
+  std::vector<double> period;  // per entry: 0, or the period errors are wrapped to
 };
 FeatureVector StackFeatures(const std::vector<std::string>& names, const FeatureInput& in);
 
-// s - s*, with angle features wrapped.
+// The reference of full-turn alpha, from the taught image's moments.
+AlphaReference MakeAlphaReference(const FeatureInput& taught);
+
+// s - s*, with angle features wrapped to their period.
 Eigen::VectorXd FeatureError(const FeatureVector& s, const FeatureVector& s_star);
 
 }  // namespace pmvs

@@ -61,20 +61,21 @@ FeatureVector StackFeatures(const std::vector<std::string>& names, const Feature
   out.names = names;
   out.s.resize(names.size());
   out.L.resize(names.size(), 6);
+  out.period.assign(names.size(), 0.0);
   for (size_t i = 0; i < names.size(); ++i) {
-    const Jet j = FindFeature(names[i]).fn(in);
+    const FeatureInfo& info = FindFeature(names[i]);
+    const Jet j = info.fn(in);
     out.s(i) = j.v;
     out.L.row(i) = j.L;
+    if (info.is_angle) out.period[i] = in.full_turn() ? 2 * M_PI : M_PI;
   }
   return out;
 }
 
 Eigen::VectorXd FeatureError(const FeatureVector& s, const FeatureVector& s_star) {
   Eigen::VectorXd e = s.s - s_star.s;
-  for (size_t i = 0; i < s.names.size(); ++i) {
-    if (FindFeature(s.names[i]).is_angle) {
-      e(i) = std::remainder(e(i), M_PI);  // alpha has period pi
-    }
+  for (size_t i = 0; i < s.period.size(); ++i) {
+    if (s.period[i] > 0) e(i) = std::remainder(e(i), s.period[i]);
   }
   return e;
 }

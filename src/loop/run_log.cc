@@ -14,7 +14,7 @@ RunLog::RunLog(const std::string& path, const std::vector<std::string>& names)
   for (const char* c : {"tx_mm", "ty_mm", "tz_mm", "rx_deg", "ry_deg", "rz_deg"})
     cols.push_back({std::string("pose_") + c});
   for (const char* c : {"error_norm", "condition", "m00", "border_touch", "joint_limit",
-                        "law_status", "phase"})
+                        "law_status", "phase", "tracking_error"})
     cols.push_back({c});
   csv_ = std::make_unique<CsvLog>(path, cols);
 }
@@ -31,7 +31,8 @@ void RunLog::Write(const FrameRecord& r) {
   l.Add(Eigen::VectorXd(c.v)).Add(r.q).Add(r.qdot);
   l.Add(Eigen::VectorXd(r.pose.translation_mm)).Add(Eigen::VectorXd(r.pose.rotation_deg));
   l.Add(c.error_norm).Add(c.condition).Add(c.m00).Add(r.border_touch ? 1 : 0)
-      .Add(r.joint_limit ? 1 : 0).Add(LawStatusName(c.status)).Add(c.phase);
+      .Add(r.joint_limit ? 1 : 0).Add(LawStatusName(c.status)).Add(c.phase)
+      .Add(r.tracking_error);
   l.EndRow();
 }
 

@@ -18,7 +18,8 @@ struct FrameRecord {
   Eigen::VectorXd q, qdot;  // 6 joint positions and velocities (measured)
   PoseError pose;
   bool border_touch = false;  // the target touches the image border (constant-border broken)
-  bool joint_limit = false;
+  bool joint_limit = false;   // a joint was held at a position limit on the way to this frame
+  double tracking_error = NAN;  // of this frame's twist: robot/robot_model.h FrameMotion
 };
 
 class RunLog {

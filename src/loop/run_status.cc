@@ -5,8 +5,10 @@ namespace pmvs {
 const std::vector<RunStatusInfo>& RunStatusTable() {
   // In the enum's order; the README's "Errors and statuses" table documents each (a test checks).
   static const std::vector<RunStatusInfo> table = {
-      {RunStatus::kConverged, "converged"},     {RunStatus::kMaxIterations, "max_iterations"},
+      {RunStatus::kConverged, "converged"},     {RunStatus::kSettled, "settled"},
+      {RunStatus::kMaxIterations, "max_iterations"},
       {RunStatus::kTargetLost, "target_lost"},  {RunStatus::kDiverged, "diverged"},
+      {RunStatus::kStalled, "stalled"},         {RunStatus::kPlaneCrossed, "plane_crossed"},
       {RunStatus::kInterrupted, "interrupted"}, {RunStatus::kSingular, "singular"},
       {RunStatus::kNonFinite, "non_finite"},    {RunStatus::kJointLimit, "joint_limit"},
       {RunStatus::kBorder, "border"},

@@ -7,9 +7,12 @@ namespace pmvs {
 
 enum class RunStatus {
   kConverged,      // |s - s*| < servo.tolerance and the camera nearly still
+  kSettled,        // |s - s*| stopped decreasing while the camera is at rest (servo.stop.settle_*)
   kMaxIterations,  // servo.max_iterations frames without converging
   kTargetLost,     // m00 < servo.lost_m00_fraction * m00*
-  kDiverged,       // the error grew for servo.divergence_frames frames, or beyond 5x its start
+  kDiverged,       // the error grew (servo.stop.growth_frames / growth_factor, off by default)
+  kStalled,        // no progress of the smallest error over servo.stop.no_progress_frames frames
+  kPlaneCrossed,   // the camera reached the target plane (servo.stop.min_plane_distance_m)
   kInterrupted,    // SIGINT or SIGTERM
   kSingular,       // the interaction matrix lost rank (condition number logged)
   kNonFinite,      // NaN or Inf in features, matrix or twist (never sent to the joints)

@@ -1,40 +1,29 @@
+// One servo run in named steps (docs/stop_rules.md for the stop policy):
+//   Prepare   the world (scene, robot model, renderer), the law, the perturbations, the poses;
+//   Teach     render the desired view and give it to the law;
+//   Frame     render -> law -> stop policy -> log -> robot motion, once per camera frame;
+//   Summarize summary.json from the verdict, the last command and the recorder.
 #include "loop/servo_run.h"
 
-#include <unistd.h>
-
-#include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
 
 #include "control/servo_law.h"
-#include "core/error.h"
 #include "core/plane_warp.h"
-#include "io/atomic_file.h"
-#include "io/image_io.h"
 #include "io/summary_json.h"
 #include "io/versions.h"
-#include "loop/control_callback.h"
+#include "loop/failure_cause.h"
 #include "loop/interrupt.h"
 #include "loop/progress.h"
-#include "loop/run_log.h"
+#include "loop/run_recorder.h"
 #include "loop/servo_world.h"
+#include "loop/stop_policy.h"
 #include "perturb/perturbation_engine.h"
 #include "scenario/scenario_poses.h"
 
 namespace pmvs {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double Ms(Clock::time_point a, Clock::time_point b) {
-  return std::chrono::duration<double, std::milli>(b - a).count();
-}
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
+using Clock = RunRecorder::Clock;
 
 // True when a pixel within margin of the image border is brighter than the background: the
 // constant-border assumption of eq. (26) is then broken.
@@ -45,182 +34,165 @@ bool TouchesBorder(const GrayImage& I, int margin, float threshold = 2.0f) {
          (w == 0 || h == 0);
 }
 
-GrayImage AbsDiff(const GrayImage& a, const GrayImage& b) { return (a - b).abs(); }
+// Distance of the optical centre to the target plane, positive on the textured side. The CV
+// target frame has z into the target (scenario_poses.h), so the camera sits at negative z.
+double PlaneDistance(const Eigen::Isometry3d& camera_T_target) {
+  return -camera_T_target.inverse().translation().z();
+}
 
-std::string FramePath(const std::string& dir, const char* stem, int i) {
-  char name[64];
-  std::snprintf(name, sizeof(name), "%s_%05d.png", stem, i);
-  return dir + "/frames/" + name;
+struct Run {
+  Run(const Scenario& s, const RunOptions& o)
+      : sc(s),
+        opt(o),
+        dir(RunRecorder::CheckOutput(o.out_dir.empty() ? s.output.dir : o.out_dir, o)),
+        law(MakeServoLaw(s.servo)),
+        world(CreateServoWorld(s)),
+        recorder(s, o, dir, *world),
+        stop(s.servo, 1.0 / s.camera.rate_hz) {}
+
+  const Scenario& sc;
+  const RunOptions& opt;
+  std::string dir;
+  std::unique_ptr<ServoLaw> law;
+  std::unique_ptr<ServoWorld> world;
+  RunRecorder recorder;
+  StopPolicy stop;
+  std::unique_ptr<PerturbationEngine> perturb;
+  Intrinsics k_ctl;
+  Eigen::Isometry3d w_T_des, w_T_init;
+  ServoCommand cmd;
+  GrayImage image;
+};
+
+void Prepare(Run& r) {
+  // Perturbations: world, sensor and controller side (src/perturb).
+  r.perturb = MakePerturbationEngine(r.sc, r.world->m());
+  ServoWorld* world = r.world.get();
+  r.perturb->set_texture_uploader([world](int id) { world->renderer->UploadTexture(id); });
+  r.k_ctl = r.perturb->ControllerIntrinsics(r.world->k);
+  r.w_T_des = r.world->world_T_target * DesiredTargetPose(r.sc).inverse();
+  r.w_T_init = r.world->world_T_target * InitialTargetPose(r.sc).inverse();
+}
+
+// Render the desired view, as a robot is taught by showing, then go to the initial pose.
+void Teach(Run& r) {
+  ServoWorld& w = *r.world;
+  w.PlaceCamera(r.w_T_des);
+  r.perturb->ApplyTeach(w.m(), w.d());
+  const GrayImage desired = w.RenderGray();
+  Plane plane_des = PlaneFromPose(w.TargetInCamera());
+  const double zscale = r.perturb->ControllerZstar(1.0 / plane_des.C) * plane_des.C;
+  plane_des.A /= zscale, plane_des.B /= zscale, plane_des.C /= zscale;
+  r.law->Teach(desired, r.k_ctl, plane_des);
+  w.PlaceCamera(r.w_T_init);
+  r.recorder.Taught(desired, r.law->FeatureNames());
+}
+
+// One camera frame; returns the verdict when the run stops at it.
+std::optional<StopVerdict> Frame(Run& r, int it, FrameMotion* arrived) {
+  ServoWorld& w = *r.world;
+  mjData* d = w.d();
+  const auto t0 = Clock::now();
+  r.perturb->ApplyWorld(w.m(), d, d->time);
+  r.image = r.perturb->ProcessImage(w.RenderGray(), it);
+  const auto t1 = Clock::now();
+  ServoFrame f;
+  f.image = &r.image;
+  f.k = r.k_ctl;
+  f.iteration = it;
+  f.t = d->time;
+  const Eigen::Isometry3d c_T_t = w.TargetInCamera();
+  f.true_plane = PlaneFromPose(c_T_t);
+  r.cmd = r.law->Step(f);
+  const auto t2 = Clock::now();
+
+  FrameRecord rec;
+  rec.iteration = it;
+  rec.t = d->time;
+  rec.cmd = &r.cmd;
+  rec.q = w.robot->JointPositions();
+  rec.qdot = w.robot->JointVelocities();
+  rec.pose = ComputePoseError(r.w_T_des, w.CameraPose());
+  rec.border_touch = TouchesBorder(r.image, r.sc.servo.border.margin_px);
+  rec.joint_limit = arrived->joint_limit;
+  r.recorder.Images(it, r.image);
+
+  FrameFacts facts;
+  facts.cmd = &r.cmd;
+  facts.speed = std::max(r.cmd.v.norm(), w.robot->Speed());
+  facts.interrupted = InterruptRequested();
+  facts.border_touch = rec.border_touch;
+  facts.joint_limit = rec.joint_limit;
+  facts.plane_distance_m = PlaneDistance(c_T_t);
+  facts.camera_pose = w.CameraPose();
+  std::optional<StopVerdict> verdict = r.stop.Check(facts);
+  if (verdict) {
+    r.cmd.v.setZero();  // nothing reaches the robot after a stop
+    r.recorder.Row(rec, nullptr);
+    return verdict;
+  }
+  const Vector6d v = r.perturb->HoldCommand(r.perturb->ControllerTwistToCamera(r.cmd.v), it);
+  const FrameMotion motion = w.robot->Move(v, 1.0 / r.sc.camera.rate_hz);
+  rec.tracking_error = motion.tracking_error;
+  r.recorder.Row(rec, &motion);
+  r.recorder.Timing(t0, t1, t2, Clock::now());
+  *arrived = motion;
+  return std::nullopt;
+}
+
+nlohmann::json Summarize(Run& r, const StopVerdict& verdict, int iterations) {
+  ServoWorld& w = *r.world;
+  const ServoCommand& cmd = r.cmd;
+  nlohmann::json s;
+  s["status"] = RunStatusName(verdict.status);
+  s["message"] = verdict.message;
+  s["stop_rule"] = verdict.rule;
+  s["failure"] = ToJson(ClassifyFailure(verdict, r.stop.errors(), r.recorder.robot_trace()));
+  s["iterations"] = iterations;
+  s["sim_time_s"] = w.d()->time;
+  s["final_pose_error"] = ToJson(ComputePoseError(r.w_T_des, w.CameraPose()));
+  s["final_feature_error_norm"] = cmd.error_norm;
+  s["final_feature_error"] = std::vector<double>(cmd.e.data(), cmd.e.data() + cmd.e.size());
+  s["feature_names"] = r.law->FeatureNames();
+  s["law"] = r.sc.servo.law;
+  s["law_details"] = r.law->Summary();
+  s["robot_model"] = r.sc.robot.model;
+  s["twist_tracking"] = r.recorder.TrackingJson();
+  s["border_touch_frames"] = r.recorder.border_frames();
+  s["interaction_uses_true_plane"] = r.sc.servo.interaction != "desired";
+  s["timing"] = r.recorder.TimingJson();
+  s["intrinsics"] = {{"fx", w.k.fx}, {"fy", w.k.fy}, {"cx", w.k.cx}, {"cy", w.k.cy}};
+  s["gl"] = w.renderer->gl().description();
+  s["scenario"] = ToJson(r.sc);
+  s["versions"] = SoftwareVersions();
+  return s;
 }
 
 }  // namespace
 
 RunResult RunServo(const Scenario& sc, const RunOptions& opt) {
-  RunResult res;
-  res.out_dir = opt.out_dir.empty() ? sc.output.dir : opt.out_dir;
-  const std::string dir = res.out_dir;
-  CheckWritableDir(dir);  // before anything slow, so a bad folder fails at once
-  std::filesystem::remove(dir + "/summary.json");
-  if (opt.write_frames) CheckWritableDir(dir + "/frames");
-
-  std::unique_ptr<ServoLaw> law = MakeServoLaw(sc.servo);
-  std::unique_ptr<ServoWorld> world = CreateServoWorld(sc);
-  // Perturbations (src/perturb, docs/robustness.md): world, sensor and controller side.
-  std::unique_ptr<PerturbationEngine> perturb = MakePerturbationEngine(sc, world->m());
-  perturb->set_texture_uploader([&world](int id) { world->renderer->UploadTexture(id); });
-  const Intrinsics k_ctl = perturb->ControllerIntrinsics(world->k);
-  // --video: the external view too, every frame_every frames (every frame when that is 0).
-  const int overview_cam =
-      opt.video && opt.write_frames ? mj_name2id(world->m(), mjOBJ_CAMERA, "overview") : -1;
-  if (opt.video && opt.write_frames && overview_cam < 0)
-    throw InputError("--video: the scene has no camera named \"overview\"");
-  const int video_every = std::max(1, sc.output.frame_every);
-  const Eigen::Isometry3d w_T_des = world->world_T_target * DesiredTargetPose(sc).inverse();
-  const Eigen::Isometry3d w_T_init = world->world_T_target * InitialTargetPose(sc).inverse();
-
-  // Teach: render the desired view, as a robot is taught by showing.
-  world->PlaceCamera(w_T_des);
-  perturb->ApplyTeach(world->m(), world->d());
-  const GrayImage desired = world->RenderGray();
-  Plane plane_des = PlaneFromPose(world->TargetInCamera());
-  const double zscale = perturb->ControllerZstar(1.0 / plane_des.C) * plane_des.C;
-  plane_des.A /= zscale, plane_des.B /= zscale, plane_des.C /= zscale;
-  law->Teach(desired, k_ctl, plane_des);
-  world->PlaceCamera(w_T_init);
-  if (opt.write_frames) WritePng(dir + "/desired.png", desired);
-
+  Run r(sc, opt);
+  Prepare(r);
+  Teach(r);
   InstallInterruptHandlers();
-  ControlState ctl;
-  ctl.site_id = world->scene.site_id;
-  ctl.gravity_compensation = sc.physics.gravity_compensation;
-  ctl.mapping.max_damping = std::max(ctl.mapping.max_damping, sc.robot.damping);
-  ScopedControlCallback callback(&ctl);
-  RunLog log(dir + "/log.csv", law->FeatureNames());
-
-  mjModel* m = world->m();
-  mjData* d = world->d();
-  const int substeps =
-      std::max(1, static_cast<int>(std::lround(1.0 / (sc.camera.rate_hz * m->opt.timestep))));
-  std::vector<double> t_render, t_feat, t_ctrl, t_iter;
-  RunStatus status = RunStatus::kMaxIterations;
-  std::string message;
-  double e0 = -1, e_prev = INFINITY;
-  int growing = 0, it = 0, border_frames = 0;
-  ServoCommand cmd;
-  GrayImage img;
   Progress progress(opt.progress, sc.servo.max_iterations);
-  for (it = 0; it < sc.servo.max_iterations; ++it) {
-    const auto t0 = Clock::now();
-    perturb->ApplyWorld(m, d, d->time);
-    img = perturb->ProcessImage(world->RenderGray(), it);
-    const auto t1 = Clock::now();
-    ServoFrame f;
-    f.image = &img;
-    f.k = k_ctl;
-    f.iteration = it;
-    f.t = d->time;
-    f.true_plane = PlaneFromPose(world->TargetInCamera());
-    cmd = law->Step(f);
-    const auto t2 = Clock::now();
-
-    FrameRecord rec;
-    rec.iteration = it;
-    rec.t = d->time;
-    rec.cmd = &cmd;
-    rec.q = Eigen::Map<Eigen::VectorXd>(d->qpos, m->nq).head(6);
-    rec.qdot = Eigen::Map<Eigen::VectorXd>(d->qvel, m->nv).head(6);
-    rec.pose = ComputePoseError(w_T_des, world->CameraPose());
-    rec.border_touch = TouchesBorder(img, sc.servo.border.margin_px);
-    rec.joint_limit = ctl.last.stopped_at_limit;
-    border_frames += rec.border_touch;
-    if (opt.write_frames) {
-      if (it == 0) WritePng(dir + "/initial.png", img);
-      if ((sc.output.frame_every > 0 && it % sc.output.frame_every == 0) ||
-          (overview_cam >= 0 && it % video_every == 0)) {
-        WritePng(FramePath(dir, "frame", it), img);
-        if (sc.output.save_diff) WritePng(FramePath(dir, "diff", it), AbsDiff(img, desired));
-      }
-      if (overview_cam >= 0 && it % video_every == 0)
-        WritePng(FramePath(dir, "overview", it), world->renderer->RenderRgb(d, overview_cam));
-    }
-
-    // Stop conditions, checked before anything reaches the joints.
-    bool stop = true;
-    if (InterruptRequested()) {
-      status = RunStatus::kInterrupted;
-      message = "interrupted by a signal";
-    } else if (cmd.status == LawStatus::kTargetLost) {
-      status = RunStatus::kTargetLost;
-    } else if (cmd.status == LawStatus::kSingular) {
-      status = RunStatus::kSingular;
-    } else if (cmd.status == LawStatus::kNonFinite || !cmd.v.allFinite()) {
-      status = RunStatus::kNonFinite;
-    } else if (rec.border_touch && sc.servo.border.policy == "stop") {
-      status = RunStatus::kBorder;
-      message = "the target touches the image border (constant-border assumption broken)";
-    } else if (cmd.error_norm < cmd.tolerance &&
-               std::max(cmd.v.norm(), rec.qdot.norm()) < sc.servo.still_velocity) {
-      status = RunStatus::kConverged;
-    } else if (rec.joint_limit) {
-      status = RunStatus::kJointLimit;
-      message = "a joint reached its position limit";
-    } else {
-      if (e0 < 0) e0 = cmd.error_norm;
-      growing = cmd.error_norm > e_prev ? growing + 1 : 0;
-      e_prev = cmd.error_norm;
-      stop = growing >= sc.servo.divergence_frames || cmd.error_norm > 5 * e0 + 1e-12;
-      if (stop) {
-        status = RunStatus::kDiverged;
-        message = "feature error grew for " + std::to_string(growing) + " frames";
-      }
-    }
-    if (stop && message.empty()) message = cmd.message;
-    if (stop) cmd.v.setZero();
-    log.Write(rec);
-    if (stop) break;
-
-    ctl.v_c = perturb->HoldCommand(perturb->ControllerTwistToCamera(cmd.v), it);
-    for (int k = 0; k < substeps; ++k) mj_step(m, d);
-    const auto t3 = Clock::now();
-    t_render.push_back(Ms(t0, t1));
-    t_feat.push_back(Ms(t1, t2));
-    t_ctrl.push_back(Ms(t2, t3));
-    t_iter.push_back(Ms(t0, t3));
-    progress.Update(it, cmd.error_norm);
+  std::optional<StopVerdict> verdict;
+  FrameMotion arrived;
+  int it = 0;
+  for (; it < sc.servo.max_iterations && !verdict; ++it) {
+    verdict = Frame(r, it, &arrived);
+    if (!verdict) progress.Update(it, r.cmd.error_norm);
   }
+  if (verdict) --it;  // the stopping frame is not counted as an iteration
   progress.Finish();
-  ctl.v_c.setZero();
-  log.Close();
-  const PoseError final_pose = ComputePoseError(w_T_des, world->CameraPose());
-  if (opt.write_frames) {
-    WritePng(dir + "/final.png", img);
-    WritePng(dir + "/final_diff.png", AbsDiff(img, desired));
-  }
+  r.recorder.Finish(r.image);
+  const StopVerdict v = verdict ? *verdict : r.stop.OutOfIterations();
 
-  nlohmann::json& s = res.summary;
-  s["status"] = RunStatusName(status);
-  s["message"] = message;
-  s["iterations"] = it;
-  s["sim_time_s"] = d->time;
-  s["final_pose_error"] = ToJson(final_pose);
-  s["final_feature_error_norm"] = cmd.error_norm;
-  s["final_feature_error"] = std::vector<double>(cmd.e.data(), cmd.e.data() + cmd.e.size());
-  s["feature_names"] = law->FeatureNames();
-  s["law"] = sc.servo.law;
-  s["law_details"] = law->Summary();
-  s["border_touch_frames"] = border_frames;
-  s["interaction_uses_true_plane"] = sc.servo.interaction != "desired";
-  s["timing"] = {{"render_ms", Median(t_render)}, {"features_ms", Median(t_feat)},
-                 {"control_ms", Median(t_ctrl)}, {"iteration_ms", Median(t_iter)},
-                 {"note", "medians; features_ms = law step (moments, features, pinv), "
-                          "control_ms = physics steps with the Jacobian mapping"}};
-  s["intrinsics"] = {{"fx", world->k.fx}, {"fy", world->k.fy}, {"cx", world->k.cx},
-                     {"cy", world->k.cy}};
-  s["gl"] = world->renderer->gl().description();
-  s["scenario"] = ToJson(sc);
-  s["versions"] = SoftwareVersions();
-  WriteJsonAtomic(dir + "/summary.json", s);
-  res.status = status;
+  RunResult res;
+  res.out_dir = r.dir;
+  res.summary = Summarize(r, v, it);
+  WriteJsonAtomic(r.dir + "/summary.json", res.summary);
+  res.status = v.status;
   res.iterations = it;
   return res;
 }

@@ -5,7 +5,6 @@
 #include "core/error.h"
 #include "render/gl_context.h"
 #include "robot/camera_pose.h"
-#include "robot/inverse_kinematics.h"
 #include "scenario/scenario_poses.h"
 
 namespace pmvs {
@@ -16,9 +15,7 @@ Eigen::Isometry3d BodyToCvTarget(const Eigen::Isometry3d& world_T_body) {
   return world_T_body * flip;
 }
 
-Eigen::Isometry3d ServoWorld::CameraPose() const {
-  return CameraPoseFromSite(d(), scene.site_id);
-}
+Eigen::Isometry3d ServoWorld::CameraPose() const { return robot->CameraPose(); }
 
 Eigen::Isometry3d ServoWorld::TargetInCamera() const {
   return CameraPose().inverse() * world_T_target;
@@ -27,10 +24,7 @@ Eigen::Isometry3d ServoWorld::TargetInCamera() const {
 GrayImage ServoWorld::RenderGray() const { return renderer->RenderGray(d(), scene.camera_id); }
 
 void ServoWorld::PlaceCamera(const Eigen::Isometry3d& world_T_camera) {
-  pmvs::PlaceCamera(m(), d(), scene.site_id, world_T_camera);
-  mju_zero(d()->qvel, m()->nv);
-  mju_zero(d()->ctrl, m()->nu);
-  mj_forward(m(), d());
+  robot->Place(world_T_camera);
 }
 
 std::unique_ptr<ServoWorld> CreateServoWorld(const Scenario& s) {
@@ -44,16 +38,13 @@ std::unique_ptr<ServoWorld> CreateServoWorld(const Scenario& s) {
   so.msaa = s.camera.msaa;
   so.offwidth = s.camera.width;
   so.offheight = s.camera.height;
+  const RobotModelInfo& robot = FindRobotModel(s.robot.model);
+  so.robot_mjcf = robot.mjcf;
   w->scene = LoadScene(so);
   mjModel* m = w->m();
   m->cam_fovy[w->scene.camera_id] = s.camera.fovy_deg;
   m->opt.timestep = s.physics.timestep;
-  // Joint-velocity limits: the velocity actuators' ctrlrange (robot/jacobian_mapping.h).
-  for (int a = 0; a < m->nu && a < 6; ++a) {
-    const double lim = s.robot.joint_velocity_limit(a);
-    m->actuator_ctrlrange[2 * a] = -lim;
-    m->actuator_ctrlrange[2 * a + 1] = lim;
-  }
+  w->robot = robot.make(m, w->d(), w->scene.site_id, s);
   w->world_T_target = BodyToCvTarget(TargetWorldPose(s));
   RenderOptions ro;
   ro.width = s.camera.width;

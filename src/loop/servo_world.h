@@ -7,6 +7,7 @@
 
 #include "core/intrinsics.h"
 #include "render/renderer.h"
+#include "robot/robot_model.h"
 #include "robot/scene_loader.h"
 #include "scenario/scenario.h"
 
@@ -15,6 +16,7 @@ namespace pmvs {
 struct ServoWorld {
   Scene scene;
   std::unique_ptr<Renderer> renderer;
+  std::unique_ptr<RobotModel> robot;  // robot.model
   Eigen::Isometry3d world_T_target = Eigen::Isometry3d::Identity();  // CV target frame
   Intrinsics k;  // the true intrinsics of the rendered camera
 
@@ -25,12 +27,12 @@ struct ServoWorld {
   // camera_T_target now.
   Eigen::Isometry3d TargetInCamera() const;
   GrayImage RenderGray() const;
-  // Moves the gantry so that the camera is at world_T_camera, at rest.
+  // Moves the robot so that the camera is at world_T_camera, at rest.
   void PlaceCamera(const Eigen::Isometry3d& world_T_camera);
 };
 
-// Loads the scene with the scenario's texture, target size and pose, sets the camera's fovy,
-// physics timestep and joint-velocity limits, and starts the renderer. Throws InputError or
+// Loads the scene with the scenario's robot model, texture, target size and pose, sets the
+// camera's fovy and the physics timestep, makes the robot model and starts the renderer. Throws InputError or
 // SetupError.
 std::unique_ptr<ServoWorld> CreateServoWorld(const Scenario& s);
 

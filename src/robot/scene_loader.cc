@@ -69,6 +69,30 @@ std::string TargetVertices(double w, double h) {
   return Numbers({-x, -y, 0, x, -y, 0, x, y, 0, -x, y, 0, -x, -y, z, x, -y, z, x, y, z, -x, y, z});
 }
 
+// The robot slot of a scene is its <include file="gantry.xml"/>: a robot model's MJCF file stands
+// in for it (docs/robot_models.md). The robot files live in models/, beside gantry.xml.
+void ReplaceRobotInclude(std::string* xml, const std::string& robot_file, const std::string& file) {
+  size_t pos = 0;
+  while ((pos = xml->find("<include", pos)) != std::string::npos) {
+    const size_t end = xml->find('>', pos);
+    if (end == std::string::npos) break;
+    const size_t a = xml->find("file=\"", pos);
+    if (a != std::string::npos && a < end) {
+      const size_t b = xml->find('"', a + 6);
+      const std::string included = xml->substr(a + 6, b - a - 6);
+      if (fs::path(included).filename() == "gantry.xml") {
+        const std::string replacement =
+            (fs::path(included).parent_path() / robot_file).string();
+        xml->replace(a + 6, b - a - 6, replacement);
+        return;
+      }
+    }
+    pos = end;
+  }
+  throw InputError(file + ": no <include file=\"gantry.xml\"/> to replace with " + robot_file +
+                   " (robot.model needs the scene's robot slot)");
+}
+
 ModelPtr Compile(const std::string& path, const std::string& shown_name, std::string* warning) {
   char error[1000] = "";
   mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
@@ -133,6 +157,7 @@ Scene LoadScene(const SceneOptions& options) {
     SetAttribute(&xml, "body", "target_body", "pos", Numbers({p.x(), p.y(), p.z()}), path);
     SetAttribute(&xml, "body", "target_body", "quat", Numbers({q.w(), q.x(), q.y(), q.z()}), path);
   }
+  if (options.robot_mjcf != "gantry.xml") ReplaceRobotInclude(&xml, options.robot_mjcf, path);
   // Beside the original so that <include> and relative asset paths resolve as they would there.
   static std::atomic<int> counter{0};
   const fs::path tmp = fs::path(path).parent_path() /

@@ -29,6 +29,9 @@ struct SceneOptions {
   int msaa = 0;              // m->vis.quality.offsamples
   int offwidth = 640;        // m->vis.global.offwidth / offheight: the largest render size
   int offheight = 480;
+  // The robot: the models/ file that replaces the scene's <include file="gantry.xml"/>
+  // (robot/robot_list.inc). "gantry.xml" keeps the scene as written.
+  std::string robot_mjcf = "gantry.xml";
 };
 
 struct Scene {

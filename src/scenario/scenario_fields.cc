@@ -6,6 +6,7 @@
 #include <climits>
 #include <string>
 
+#include "robot/robot_model.h"
 #include "scenario/scenario.h"
 #include "scenario/scenario_internal.h"
 #include "schema/fields.h"
@@ -53,6 +54,7 @@ void Fields(FieldVisitor& v, PhysicsConfig& p) {
 }
 
 void Fields(FieldVisitor& v, RobotConfig& r) {
+  v.OneOf("model", r.model, RobotModelNames());
   v.Vector("joint_velocity_limit", r.joint_velocity_limit, Positive(), /*scalar_ok=*/true);
   v.Double("damping", r.damping, NonNegative());
 }

@@ -18,7 +18,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "loop/control_callback.h"
+#include "robot/control_callback.h"
 #include "robot/scene_loader.h"
 #include "test_support.h"
 
@@ -51,8 +51,10 @@ Fault RunFault(const std::string& tag, const std::vector<std::string>& sets) {
   f.summary = nlohmann::json::parse(test::Slurp(dir + "/summary.json"));
   f.status = f.summary.value("status", "");
   f.rows = test::ExpectCompleteCsv(dir + "/log.csv");
-  // One row per frame, the stopping frame included.
-  EXPECT_EQ(f.rows, f.summary["iterations"].get<int>() + 1);
+  // One row per frame, the stopping frame included (a run that used up its iterations has no
+  // stopping frame).
+  const int stop_row = f.status == "max_iterations" ? 0 : 1;
+  EXPECT_EQ(f.rows, f.summary["iterations"].get<int>() + stop_row);
   fs::remove_all(dir);
   return f;
 }
@@ -79,13 +81,27 @@ TEST(Faults, TooFewFeaturesForTheDofIsSingular) {
 }
 
 // A hand-eye calibration turned 180 deg about the optical axis: the controller's vx, vy are the
-// camera's -vx, -vy, so every command moves away from the goal, and the error grows for
-// servo.divergence_frames (30) frames. A real fault, not a doctored detector.
-TEST(Faults, HandEyeFlippedAboutTheOpticalAxisDiverges) {
+// camera's -vx, -vy, so every command moves away from the goal. A real fault, not a doctored
+// detector. With the older growth rule on (servo.stop.growth_frames = 30) it is called diverged
+// after 30 frames of growing error; with the default rules it runs until the evidence is there:
+// the target leaves the view, a failure of the view, found with the robot tracking.
+TEST(Faults, HandEyeFlippedAboutTheOpticalAxisDivergesByTheGrowthRule) {
   const Fault f = RunFault("diverged", {"initial.translation_m=[0.02,0.02,0]",
-                                        "perturbations.calibration.hand_eye_rotation_deg=[0,0,180]"});
+                                        "perturbations.calibration.hand_eye_rotation_deg=[0,0,180]",
+                                        "servo.stop.growth_frames=30"});
   EXPECT_EQ(f.status, "diverged") << f.summary.dump();
   EXPECT_EQ(f.summary["iterations"].get<int>(), 30);
+  EXPECT_EQ(f.summary["stop_rule"], "growth");
+  EXPECT_EQ(f.summary["failure"]["cause"], "law");
+}
+
+TEST(Faults, HandEyeFlippedAboutTheOpticalAxisLosesTheTarget) {
+  const Fault f = RunFault("lost_by_hand_eye",
+                           {"initial.translation_m=[0.02,0.02,0]", "servo.max_iterations=600",
+                            "perturbations.calibration.hand_eye_rotation_deg=[0,0,180]"});
+  EXPECT_EQ(f.status, "target_lost") << f.summary.dump();
+  EXPECT_EQ(f.summary["failure"]["cause"], "view");
+  EXPECT_LT(f.summary["twist_tracking"]["median"].get<double>(), 0.02);  // the robot tracked
 }
 
 // The wrist joint rz has the range +-170 deg. The desired view is turned 165 deg, the start 4 deg
@@ -99,7 +115,7 @@ TEST(Faults, WristDrivenIntoItsLimitIsJointLimit) {
 }
 
 // The control callback never sends a non-finite velocity to the joints: a NaN or Inf camera
-// twist becomes qdot = 0 and ctrl stays finite and zero (src/loop/control_callback.cc,
+// twist becomes qdot = 0 and ctrl stays finite and zero (src/robot/control_callback.cc,
 // robot/jacobian_mapping.cc: non_finite_input).
 TEST(Faults, NonFiniteTwistNeverReachesTheJoints) {
   SceneOptions so;

@@ -103,7 +103,8 @@ TEST_P(PaperScenarioTest, ShortenedRunDecreasesWithoutOscillationAndConverges) {
               "largest rise of |e| %.2e of |e0|\n",
               c.scenario, RunStatusName(r.status), r.iterations, FinalMm(r), FinalDeg(r), t.t0_mm,
               t.r0_deg, LargestRise(t.e));
-  EXPECT_TRUE(r.status == RunStatus::kConverged || r.status == RunStatus::kMaxIterations)
+  EXPECT_TRUE(r.status == RunStatus::kConverged || r.status == RunStatus::kSettled ||
+              r.status == RunStatus::kMaxIterations)
       << RunStatusName(r.status);
   EXPECT_LT(FinalMm(r), c.max_mm);
   EXPECT_LT(FinalDeg(r), c.max_deg);

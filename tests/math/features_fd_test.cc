@@ -1,11 +1,12 @@
 // Every feature's interaction row against finite differences of rendered images: the textured
 // plane is warped (core/plane_warp.h, supersampled, no MuJoCo) at pose P and at P moved by a small
-// camera twist +-v dt, and (s(P+) - s(P-)) / (2 dt) must match L_s(P) v within 1 % of the
-// column's norm, for each of the 6 DOF, at a parallel and two tilted poses. With the
-// dark-background mask (servo.black_level = 8, core/dark_background.h) the mask is not exactly
-// carried by the image motion (its 5 x 5 mean is taken in the image), so L holds less tightly:
-// within 5 % for the paper's six features (measured worst 2.9 %, sy), 20 % for the others (px,
-// py: 10.5 %).
+// camera twist +-v dt, and (s(P+) - s(P-)) / (2 dt) must match L_s(P) v within 0.2 % of the
+// column's norm for the paper's six features (measured worst 2.1e-4, alpha; a defect the size of
+// ViSP's xn row at tilted poses, 0.3-0.45 %, fails it) and 0.5 % for the others (py: 1.0e-3),
+// for each of the 6 DOF, at a parallel and two tilted poses. With the dark-background
+// mask (servo.black_level = 8, core/dark_background.h) the mask is not exactly carried by the
+// image motion (its 5 x 5 mean is taken in the image), so L holds less tightly: within 5 % for the
+// paper's six features (measured worst 2.9 %, sy), 20 % for the others (px, py: 10.5 %).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -90,7 +91,7 @@ TEST_P(FeaturesFdTest, InteractionMatchesFiniteDifferences) {
       const double ref = paper[i] ? norm6 : std::max(norm_extra, std::abs(an(i)));
       const double err = std::abs(fd(i) - an(i)) / ref;
       worst[names[i]] = std::max(worst[names[i]], err);
-      const double limit = level == 0 ? 0.01 : paper[i] ? 0.05 : 0.2;
+      const double limit = level == 0 ? (paper[i] ? 2e-3 : 5e-3) : paper[i] ? 0.05 : 0.2;
       EXPECT_LT(err, limit) << c.name << " black level " << level << " feature " << names[i]
                             << " column " << k << ": fd " << fd(i) << " vs L " << an(i);
     }

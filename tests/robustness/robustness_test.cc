@@ -36,7 +36,7 @@ using Outcome = test::RunOutcome;
 // The feature error can stall at ~1e-5, above the 1e-6 tolerance, where 8-bit rendering leaves no
 // gradient; the run then ends at max_iterations at the goal. Either counts as having arrived.
 bool Arrived(const std::string& status) {
-  return status == "converged" || status == "max_iterations";
+  return status == "converged" || status == "settled" || status == "max_iterations";
 }
 
 Outcome RunScenario(const Scenario& s) { return test::RunQuiet(s, "robustness"); }
@@ -259,10 +259,13 @@ double Rms(const std::vector<double>& x, size_t from) {
 // the black background's noise enters every moment weighted by x^p y^q and dominates sx, sy and
 // alpha (about 20 mm of error). With the dark-background mask (servo.black_level = 8,
 // core/dark_background.h) the camera converges and stays within 2 mm for the whole second half of
-// the run. It never reaches the 1e-6 feature tolerance (noise), so its status is max_iterations.
+// the run. It never reaches the 1e-6 feature tolerance (noise): with the default stop rules it
+// ends settled; to see the whole second half, the settle and no-progress rules are off here.
 TEST(Robustness, NoiseSigma5ConvergesWithin2mmWithBlackLevel) {
-  const Outcome masked = RunScenario(Load("noise_5_black_level"));
-  const Outcome plain = RunScenario(Load("noise_5"));
+  const std::vector<std::string> no_early_stop = {"servo.stop.settle_frames=0",
+                                                  "servo.stop.no_progress_frames=0"};
+  const Outcome masked = RunScenario(Load("noise_5_black_level", no_early_stop));
+  const Outcome plain = RunScenario(Load("noise_5", no_early_stop));
   EXPECT_TRUE(Arrived(masked.status)) << masked.status;
   const PoseTrace m = ReadPoseTrace(masked.dir), p = ReadPoseTrace(plain.dir);
   ASSERT_GE(m.t_mm.size(), 900u);
@@ -279,6 +282,10 @@ TEST(Robustness, NoiseSigma5ConvergesWithin2mmWithBlackLevel) {
   EXPECT_LT(max_r, 0.15);
   // The mask is what makes the difference.
   EXPECT_GT(rms_p, 4 * rms_m);
+  // With the default rules the masked run stops once it has arrived.
+  const Outcome settled = RunScenario(Load("noise_5_black_level"));
+  EXPECT_EQ(settled.status, "settled");
+  EXPECT_LT(settled.t_mm.norm(), 2.0);
 }
 
 }  // namespace

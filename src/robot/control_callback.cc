@@ -1,4 +1,4 @@
-#include "loop/control_callback.h"
+#include "robot/control_callback.h"
 
 #include "core/error.h"
 #include "robot/actuation.h"

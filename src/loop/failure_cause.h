@@ -1,0 +1,52 @@
+// Why a run ended where it did (docs/stop_rules.md, "Failure causes"): the verdict of the stop
+// policy plus what the robot did on the way, reduced to one cause a campaign can count:
+//   none         converged or settled
+//   view         the target was lost, clipped by the border, or the camera reached its plane
+//   robot        a joint limit, or the robot stopped tracking the commanded twist (tracking
+//                lost, velocity saturation, wrist singularity) while the law failed
+//   budget       still converging when servo.max_iterations ran out
+//   law          diverged, stalled, singular or non-finite while the robot tracked
+//   interrupted  stopped by a signal
+#pragma once
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "loop/stop_policy.h"
+
+namespace pmvs {
+
+// Per-frame robot facts of a run (one entry per frame the robot moved).
+struct RobotTrace {
+  std::vector<double> tracking_error;  // NaN where the command was too small to judge
+  std::vector<double> sigma_min;       // NaN for models without joints
+  std::vector<double> velocity_scale;
+  std::vector<bool> joint_limit;
+};
+
+struct FailureCause {
+  std::string cause;   // none, view, robot, budget, law, interrupted
+  std::string rule;    // the stop rule that fired (StopVerdict::rule)
+  std::string detail;  // one line of evidence
+};
+
+// Frames at the end of a run that the robot and trend tests look at.
+constexpr int kCauseWindow = 30;
+// The robot "tracks" when the median relative twist error over the window is below this.
+constexpr double kTrackingLost = 0.1;
+// "Still converging": |e| fell by more than this fraction over the last kTrendWindow frames.
+constexpr int kTrendWindow = 100;
+constexpr double kStillConverging = 0.02;
+// Jacobian smallest singular value below which the wrist counts as singular.
+constexpr double kWristSingular = 0.05;
+
+FailureCause ClassifyFailure(const StopVerdict& verdict, const std::vector<double>& errors,
+                             const RobotTrace& robot);
+nlohmann::json ToJson(const FailureCause& c);
+
+// Median and max of the finite entries (NaN when there are none).
+double FiniteMedian(const std::vector<double>& v);
+double FiniteMax(const std::vector<double>& v);
+
+}  // namespace pmvs

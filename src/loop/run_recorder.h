@@ -1,0 +1,57 @@
+// Everything a servo run writes while it runs (README, "Outputs"): desired/initial/final images,
+// frames/ every output.frame_every frames (and the overview camera with --video), one log.csv
+// row per frame, and the per-frame timings and robot facts that summary.json condenses.
+#pragma once
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "loop/failure_cause.h"
+#include "loop/run_log.h"
+#include "loop/servo_run.h"
+#include "loop/servo_world.h"
+
+namespace pmvs {
+
+class RunRecorder {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  // Checks that the output folder (and frames/) can be written and removes a stale summary.json:
+  // before anything slow, so that a bad folder fails at once. Returns dir.
+  static std::string CheckOutput(const std::string& dir, const RunOptions& opt);
+  RunRecorder(const Scenario& sc, const RunOptions& opt, const std::string& dir,
+              const ServoWorld& world);
+  // After teaching: desired.png, and the log.csv header for the law's features.
+  void Taught(const GrayImage& desired, const std::vector<std::string>& feature_names);
+  // The images of frame `it` (the law's input).
+  void Images(int it, const GrayImage& image);
+  // One log.csv row, and the robot's facts of the frame (rec.tracking_error etc.).
+  void Row(const FrameRecord& rec, const FrameMotion* motion);
+  // Wall-clock split of one frame: render, law, robot motion.
+  void Timing(Clock::time_point t0, Clock::time_point t1, Clock::time_point t2,
+              Clock::time_point t3);
+  // Closes the log; final.png, final_diff.png.
+  void Finish(const GrayImage& last_image);
+
+  const RobotTrace& robot_trace() const { return trace_; }
+  int border_frames() const { return border_frames_; }
+  nlohmann::json TimingJson() const;
+  nlohmann::json TrackingJson() const;
+
+ private:
+  const Scenario& sc_;
+  const RunOptions& opt_;
+  std::string dir_;
+  const ServoWorld& world_;
+  GrayImage desired_;
+  int overview_cam_ = -1, video_every_ = 1, border_frames_ = 0;
+  std::unique_ptr<RunLog> log_;
+  RobotTrace trace_;
+  std::vector<double> t_render_, t_law_, t_robot_, t_iter_;
+};
+
+}  // namespace pmvs

@@ -1,0 +1,97 @@
+// Full-turn alpha (servo.alpha: full_turn, docs/alpha_full_turn.md) on warped images of an
+// asymmetric smooth texture (core/plane_warp.h, no MuJoCo): it follows a rotation about the optical
+// axis over the whole circle, where the half-turn alpha of eq. (31) folds it into (-90, 90] deg,
+// and its interaction row is the half-turn one, checked against finite differences on both
+// branches.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "core/plane_warp.h"
+#include "core/pose.h"
+#include "features/feature.h"
+#include "test_support.h"
+
+namespace pmvs {
+namespace {
+
+const Intrinsics kK{289.7, 289.7, 159.5, 119.5};
+const double kWidth = 0.4, kZstar = 0.8;
+
+const GrayImage& Texture() {
+  static const GrayImage t = test::SmoothTexture(256);
+  return t;
+}
+
+Eigen::Isometry3d Pose(double rx, double ry, double rz, Eigen::Vector3d t) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = RotationXYZ(rx, ry, rz);
+  T.translation() = t;
+  return T;
+}
+
+FeatureInput Input(const Eigen::Isometry3d& c_T_o,
+                   const std::optional<AlphaReference>& alpha_reference) {
+  PlaneWarpOptions opt;
+  opt.supersample = 2;
+  const GrayImage img = WarpPlane(Texture(), kWidth, c_T_o, kK, opt);
+  MomentOptions mo;
+  mo.order = kFeatureMomentOrder;
+  FeatureInput in = MakeFeatureInput(ComputeMoments(img, kK, mo), PlaneFromPose(c_T_o), kZstar, 0);
+  in.alpha_reference = alpha_reference;
+  return in;
+}
+
+double Deg(double rad) { return rad * 180 / M_PI; }
+
+// The target turned by theta about the optical axis from the taught pose (rz* = 10 deg, as in
+// the paper's simulation), plus a small tilt: the full-turn error is theta, the half-turn error
+// theta folded modulo 180 deg.
+TEST(AlphaFullTurn, FollowsRotationsAboutTheOpticalAxisOverTheWholeCircle) {
+  const Eigen::Isometry3d taught = Pose(0, 0, 10 * M_PI / 180, {0, 0, kZstar});
+  const FeatureInput in_star = Input(taught, std::nullopt);
+  const AlphaReference ref = MakeAlphaReference(in_star);
+  FeatureInput in_star_full = in_star;
+  in_star_full.alpha_reference = ref;
+  const FeatureVector s_half = StackFeatures({"alpha"}, in_star);
+  const FeatureVector s_full = StackFeatures({"alpha"}, in_star_full);
+  EXPECT_EQ(s_half.s(0), s_full.s(0));  // the taught image is on its own branch
+  EXPECT_DOUBLE_EQ(s_full.period[0], 2 * M_PI);
+  for (double theta_deg : {30.0, 100.0, 150.0, 170.0, -100.0, -150.0, -170.0}) {
+    const double th = theta_deg * M_PI / 180;
+    const Eigen::Isometry3d c_T_o = Pose(0.05, -0.04, th + 10 * M_PI / 180, {0.01, -0.01, kZstar});
+    const FeatureVector full = StackFeatures({"alpha"}, Input(c_T_o, ref));
+    const FeatureVector half = StackFeatures({"alpha"}, Input(c_T_o, std::nullopt));
+    const double e_full = Deg(FeatureError(full, s_full)(0));
+    const double e_half = Deg(FeatureError(half, s_half)(0));
+    std::printf("[alpha] theta %6.1f deg: full-turn error %8.3f deg, half-turn %8.3f deg\n",
+                theta_deg, e_full, e_half);
+    EXPECT_NEAR(e_full, theta_deg, 2.0) << theta_deg;
+    EXPECT_NEAR(e_half, std::remainder(theta_deg, 180.0), 2.0) << theta_deg;
+  }
+}
+
+// L_alpha is the same on both branches; finite differences of the full-turn alpha agree with it
+// at poses turned 150 and -170 deg (the other branch) and 20 deg (the taught one).
+TEST(AlphaFullTurn, InteractionRowMatchesFiniteDifferences) {
+  const AlphaReference ref = MakeAlphaReference(Input(Pose(0, 0, 0, {0, 0, kZstar}), std::nullopt));
+  for (double theta_deg : {20.0, 150.0, -170.0}) {
+    const Eigen::Isometry3d c_T_o =
+        Pose(0.2, -0.15, theta_deg * M_PI / 180, {0.02, -0.01, 0.85});
+    const FeatureVector f = StackFeatures({"alpha"}, Input(c_T_o, ref));
+    const double dt = 1e-3;
+    const double norm = f.L.row(0).norm();
+    for (int k = 0; k < 6; ++k) {
+      Vector6d v = Vector6d::Zero();
+      v(k) = 1;
+      const FeatureVector fp = StackFeatures({"alpha"}, Input(MoveCamera(c_T_o, v, dt), ref));
+      const FeatureVector fm = StackFeatures({"alpha"}, Input(MoveCamera(c_T_o, v, -dt), ref));
+      const double fd = FeatureError(fp, fm)(0) / (2 * dt);
+      EXPECT_LT(std::abs(fd - f.L(0, k)), 2e-3 * norm)
+          << "theta " << theta_deg << " column " << k << ": fd " << fd << " vs L " << f.L(0, k);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace pmvs
