@@ -99,6 +99,13 @@ std::string ResolveBase(const Context& ctx, const YAML::Node& node, const std::s
            "\" (looked under the repository root, next to the campaign and in the working folder)");
 }
 
+// kind list: one shell of the listed poses (shells and per_shell follow from the list).
+void NormalizeSampler(SamplerConfig* s) {
+  if (s->kind != "list") return;
+  s->shells = 1;
+  s->per_shell = static_cast<int>(s->poses.size());
+}
+
 CampaignConfig ParseTree(YAML::Node root, const std::string& source, const fs::path& dir,
                          const std::vector<std::string>& sets) {
   Context ctx{source, {}};
@@ -121,6 +128,7 @@ CampaignConfig ParseTree(YAML::Node root, const std::string& source, const fs::p
         c.base_path = ResolveBase(ctx, r.Get(key), text, dir);
         return text;
       });
+  NormalizeSampler(&c.sampler);
   return c;
 }
 
@@ -168,9 +176,15 @@ CampaignConfig FromJson(const nlohmann::json& j) {
 }
 
 void Fields(FieldVisitor& v, SamplerConfig& s) {
-  v.OneOf("kind", s.kind, {"random", "grid"});
+  v.OneOf("kind", s.kind, {"random", "grid", "list"});
   v.Int("shells", s.shells, 1, 1000);
   v.Int("per_shell", s.per_shell, 1, 1000000);
+  v.Bool("farther_only", s.farther_only);
+  v.ListOf("poses", s.poses, {}, [](FieldVisitor& item, std::array<double, 6>& p, std::size_t) {
+    item.Numbers("", p.data(), 6, AnyFinite(), false);
+  });
+  v.Check(s.kind != "list" || !s.poses.empty(), "poses",
+          "must list the poses of kind list, each [dT_x, dT_y, dT_z (m), dR_x, dR_y, dR_z (deg)]");
   v.Int("seed", s.seed, 0, INT32_MAX);
   Interval(v, "translation_m", s.translation_min_m, s.translation_max_m);
   Interval(v, "rotation_deg", s.rotation_min_deg, s.rotation_max_deg);

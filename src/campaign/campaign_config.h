@@ -3,6 +3,7 @@
 // scenario's: an unknown key, a wrong type or a value out of range is an InputError of one line
 // naming the file (or the --set) and the key path.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -16,12 +17,16 @@ class FieldVisitor;  // schema/fields.h
 namespace pmvs::campaign {
 
 struct SamplerConfig {
-  std::string kind = "random";  // "random" or "grid"
+  std::string kind = "random";  // "random", "grid" or "list"
   int shells = 5;
   int per_shell = 10;
   std::uint64_t seed = 1;
   double translation_min_m = 0.0, translation_max_m = 0.2;  // |dT| over all shells
   double rotation_min_deg = 0.0, rotation_max_deg = 30.0;   // |dR| over all shells
+  // dT_z >= 0: the target is never brought closer than Z* (directions with dT_z < 0 are mirrored).
+  bool farther_only = false;
+  // kind "list": the poses themselves, each dT (m) then dR (deg); one shell of poses.size().
+  std::vector<std::array<double, 6>> poses;
 };
 
 struct Variant {

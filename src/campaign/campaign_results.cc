@@ -45,9 +45,10 @@ nlohmann::json Num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlo
 nlohmann::json Stats(const std::vector<const ResultRow*>& rows) {
   int k = 0;
   std::vector<double> t, r, it;
-  std::map<std::string, int> statuses;
+  std::map<std::string, int> statuses, causes;
   for (const ResultRow* row : rows) {
     ++statuses[row->status];
+    if (!row->success) ++causes[row->cause];
     if (!row->success) continue;
     ++k;
     t.push_back(row->final_t_mm);
@@ -64,7 +65,8 @@ nlohmann::json Stats(const std::vector<const ResultRow*>& rows) {
           {"median_final_translation_mm", Num(Median(t))},
           {"median_final_rotation_deg", Num(Median(r))},
           {"median_iterations", Num(Median(it))},
-          {"statuses", statuses}};
+          {"statuses", statuses},
+          {"failure_causes", causes}};
 }
 
 }  // namespace
@@ -73,7 +75,7 @@ const std::string& ResultsHeader() {
   static const std::string h =
       "run_id,seed,shell,pose,law,variant,dT_x_m,dT_y_m,dT_z_m,dR_x_deg,dR_y_deg,dR_z_deg,"
       "dT_norm_mm,dR_norm_deg,status,success,final_translation_mm,final_rotation_deg,"
-      "final_feature_error,iterations,wall_s";
+      "final_feature_error,iterations,robot,stop_rule,cause,tracking_median,wall_s";
   return h;
 }
 
@@ -90,6 +92,10 @@ std::string FormatRow(ResultRow* r) {
   r->cells.push_back(Num("%.6g", r->final_r_deg));
   r->cells.push_back(Num("%.6g", r->final_feature_error));
   r->cells.push_back(std::to_string(r->iterations));
+  r->cells.push_back(r->robot);
+  r->cells.push_back(r->stop_rule);
+  r->cells.push_back(r->cause);
+  r->cells.push_back(Num("%.3g", r->tracking_median));
   std::string line;
   for (const auto& c : r->cells) line += c + ",";
   return line + Num("%.3f", r->wall_s) + "\n";
@@ -122,7 +128,7 @@ std::vector<ResultRow> ReadResults(const std::string& path, bool* torn) {
       continue;
     }
     const auto c = Split(line);
-    if (c.size() != 21) bad("expected 21 cells, got " + std::to_string(c.size()));
+    if (c.size() != 25) bad("expected 25 cells, got " + std::to_string(c.size()));
     ResultRow r;
     try {
       r.run_id = std::stoi(c[0]);
@@ -141,7 +147,11 @@ std::vector<ResultRow> ReadResults(const std::string& path, bool* torn) {
       r.final_r_deg = std::strtod(c[17].c_str(), nullptr);
       r.final_feature_error = std::strtod(c[18].c_str(), nullptr);
       r.iterations = std::stoi(c[19]);
-      r.wall_s = std::strtod(c[20].c_str(), nullptr);
+      r.robot = c[20];
+      r.stop_rule = c[21];
+      r.cause = c[22];
+      r.tracking_median = std::strtod(c[23].c_str(), nullptr);
+      r.wall_s = std::strtod(c[24].c_str(), nullptr);
     } catch (const std::exception&) {
       bad("malformed number");
     }

@@ -20,6 +20,13 @@ struct ResultRow {
   bool success = false;
   double final_t_mm = 0, final_r_deg = 0, final_feature_error = 0;
   int iterations = 0;
+  std::string robot;      // robot.model of the run
+  std::string stop_rule;  // the stop rule that ended it (summary.json stop_rule)
+  // Why it failed (docs/stop_rules.md): none when it succeeded, else the run's failure cause, or
+  // "law" for a run that converged or settled outside the success criterion, "crashed" when the
+  // worker left no summary.
+  std::string cause;
+  double tracking_median = 0;  // median relative twist-tracking error of the run
   double wall_s = 0;
   // All cells but wall_s, as written: what "the same result" means for merge and tests.
   std::vector<std::string> cells;

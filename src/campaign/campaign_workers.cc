@@ -68,6 +68,11 @@ bool ReadOutcome(const std::string& run_dir, ResultRow* row) {
     row->final_t_mm = num(s.at("final_pose_error").at("translation_norm_mm"));
     row->final_r_deg = num(s.at("final_pose_error").at("rotation_norm_deg"));
     row->final_feature_error = num(s.at("final_feature_error_norm"));
+    row->robot = s.value("robot_model", "");
+    row->stop_rule = s.value("stop_rule", "");
+    row->cause = s.contains("failure") ? s.at("failure").value("cause", "") : "";
+    row->tracking_median =
+        s.contains("twist_tracking") ? num(s.at("twist_tracking").at("median")) : std::nan("");
     return true;
   } catch (const std::exception&) {
     return false;
@@ -125,12 +130,14 @@ void Collect(const CampaignConfig& c, const CampaignOptions& opt, const Worker& 
   row.wall_s = std::chrono::duration<double>(Clock::now() - w.start).count();
   if (!ReadOutcome(w.run_dir, &row)) {
     if (InterruptRequested()) return;  // killed by the interrupt
-    row.status = "crashed";
+    row.status = row.cause = "crashed";
     row.final_t_mm = row.final_r_deg = row.final_feature_error = std::nan("");
     ++pool->crashed;
   }
   if (row.status == "interrupted") return;
   row.success = IsSuccess(c.success, row.status, row.final_t_mm, row.final_r_deg);
+  if (row.success) row.cause = "none";
+  else if (row.cause == "none") row.cause = "law";  // arrived, but outside the criterion
   AppendRow(fd, &row);
   p->kept.push_back(row);
   ++pool->finished;
