@@ -90,7 +90,7 @@ TEST(CampaignSchema, ErrorsNameTheKey) {
   EXPECT_EQ(ErrorOf(base + "sampler: {rotation_deg: [0, 190]}\n"),
             "c.yaml: sampler.rotation_deg: must not exceed 180 deg (line 2)");
   EXPECT_NE(ErrorOf(base + "success: {status: [interrupted]}\n").find(
-                "success.status[0]: must be one of \"converged\", \"max_iterations\""),
+                "success.status[0]: must be one of \"converged\", \"settled\", \"max_iterations\""),
             std::string::npos);
   EXPECT_EQ(ErrorOf(base + "name: a/b\n"),
             "c.yaml: name: must be a name of letters, digits, '_' and '-', got \"a/b\" (line 2)");
