@@ -8,6 +8,7 @@ PMVS_PERTURBATION(teach_lighting, std::vector<LightingEvent>, TeachLightingField
 PMVS_PERTURBATION(material, std::optional<MaterialPerturbation>, MaterialFields, MakeMaterial)  // material
 PMVS_PERTURBATION(occluders, std::vector<Occluder>, OccluderFields, MakeOccluders)  // occluders
 PMVS_PERTURBATION(static_occlusion, std::vector<StaticOcclusion>, StaticOcclusionFields, MakeStaticOcclusion)  // static_occlusion
+PMVS_PERTURBATION(exposure, ExposurePerturbation, ExposureFields, MakeExposure)  // exposure
 PMVS_PERTURBATION(sensor, SensorPerturbation, SensorFields, MakeSensor)  // sensor_model
 PMVS_PERTURBATION(calibration, CalibrationPerturbation, CalibrationFields, MakeCalibration)  // calibration
 PMVS_PERTURBATION(robot, RobotPerturbation, RobotPerturbationFields, MakeRobotPerturbation)  // robot_perturbation
