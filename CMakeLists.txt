@@ -28,13 +28,13 @@ if(PMVS_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(mujoco REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
@@ -53,11 +53,18 @@ endmacro()
 # Math core: images, moments, features, interaction matrices. No MuJoCo, no GL.
 pmvs_sources(PMVS_MATH_SRC core moments features)
 add_library(pmvs_math STATIC ${PMVS_MATH_SRC})
-target_include_directories(pmvs_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# Installed headers live in include/pmvs/<layer>/ and include each other as "layer/x.h".
+target_include_directories(pmvs_math PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pmvs>)
 target_link_libraries(pmvs_math PUBLIC Eigen3::Eigen)
+# Eigen's memory layout (heap and member alignment) follows the instruction set it is compiled
+# for: a program built with other -m flags than the library (an installed pmvs's consumer, or a
+# file built for another SIMD level) would free Eigen's aligned blocks with the wrong allocator.
+# Pinning both bounds makes the layout the same under any flags, for pmvs and for its consumers.
+target_compile_definitions(pmvs_math PUBLIC EIGEN_MAX_ALIGN_BYTES=64 EIGEN_MAX_STATIC_ALIGN_BYTES=64)
 
 # Testbed and loop: rendering, robot, control laws, scenarios, io.
-pmvs_sources(PMVS_SIM_SRC render robot control perturb schema scenario io loop report campaign)
+pmvs_sources(PMVS_SIM_SRC render robot control perturb schema scenario io loop campaign)
 # The built-in default scenario is scenarios/paper_sim_6dof.yaml itself.
 set(_default_yaml ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/paper_sim_6dof.yaml)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_default_yaml})
@@ -66,15 +73,18 @@ configure_file(src/scenario/scenario_defaults.cc.in ${CMAKE_CURRENT_BINARY_DIR}/
 list(APPEND PMVS_SIM_SRC ${CMAKE_CURRENT_BINARY_DIR}/scenario_defaults.cc)
 add_library(pmvs_sim STATIC ${PMVS_SIM_SRC})
 target_include_directories(pmvs_sim PRIVATE ${EGL_INCLUDE_DIRS})
+target_compile_definitions(pmvs_sim PRIVATE PMVS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(pmvs_sim PUBLIC pmvs_math mujoco::mujoco PkgConfig::OSMESA ${CMAKE_DL_LIBS}
-  ${OpenCV_LIBS} yaml-cpp nlohmann_json::nlohmann_json spdlog::spdlog Threads::Threads)
-target_compile_definitions(pmvs_sim PUBLIC PMVS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  ${OpenCV_LIBS} yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
 
 pmvs_sources(PMVS_APP_SRC app)
 add_executable(pmvs ${PMVS_APP_SRC})
 target_link_libraries(pmvs PRIVATE pmvs_sim CLI11::CLI11)
 # Command-line parsing needs no -O3, and CLI11 is slow to compile.
 target_compile_options(pmvs PRIVATE -O1)
+
+include(cmake/pmvs_install.cmake)
+include(cmake/pmvs_package.cmake)
 
 if(PMVS_BUILD_TESTS)
   enable_testing()

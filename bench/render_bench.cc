@@ -8,6 +8,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "io/share_dir.h"
 #include "render/renderer.h"
 #include "robot/inverse_kinematics.h"
 #include "robot/camera_pose.h"
@@ -21,7 +22,7 @@ struct Setup {
   std::unique_ptr<Renderer> renderer;
   Setup() {
     SceneOptions so;
-    so.scene_path = std::string(PMVS_SOURCE_DIR) + "/models/scene_plane.xml";
+    so.scene_path = ShareFile("models/scene_plane.xml");
     scene = LoadScene(so);
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.linear() = MujocoToCvRotation();

@@ -75,3 +75,14 @@ add_test(NAME python_report_code
 add_test(NAME results_md_is_current COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/results --check)
 set_tests_properties(python_report_code results_md_is_current PROPERTIES LABELS "unit;python"
   ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
+
+# tests/install/: cmake --install into a temporary prefix, then use it as an outsider would
+# (cmake/pmvs_install.cmake). Label "install"; relocated_run renders, so also "gl".
+add_test(NAME install.consumer
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+add_test(NAME install.relocated_run
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/relocated_run_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# Both write the build tree's install_manifest.txt: one at a time.
+set_tests_properties(install.consumer install.relocated_run PROPERTIES RESOURCE_LOCK pmvs_install)
+set_tests_properties(install.consumer PROPERTIES LABELS "install" TIMEOUT 300)
+set_tests_properties(install.relocated_run PROPERTIES LABELS "install;gl" TIMEOUT 300)

@@ -11,6 +11,7 @@
 #include <functional>
 
 #include "core/error.h"
+#include "io/share_dir.h"
 #include "io/strict_yaml.h"
 #include "loop/run_status.h"
 #include "schema/fields.h"
@@ -86,8 +87,9 @@ std::string ResolveBase(const Context& ctx, const YAML::Node& node, const std::s
   if (p.is_absolute()) {
     tries.push_back(p);
   } else {
-    tries.push_back(fs::path(PMVS_SOURCE_DIR) / p);
+    // Next to the campaign, then pmvs's share folder (io/share_dir.h), then the working folder.
     tries.push_back(campaign_dir / p);
+    if (!ShareDir().empty()) tries.push_back(fs::path(ShareDir()) / p);
     tries.push_back(fs::current_path() / p);
   }
   for (const auto& t : tries) {
@@ -96,7 +98,9 @@ std::string ResolveBase(const Context& ctx, const YAML::Node& node, const std::s
   }
   Fail(ctx, "base", node,
        "no such scenario file \"" + text +
-           "\" (looked under the repository root, next to the campaign and in the working folder)");
+           "\" (looked next to the campaign, in pmvs's share folder " +
+           (ShareDir().empty() ? std::string("(none found)") : ShareDir()) +
+           " and in the working folder)");
 }
 
 // kind list: one shell of the listed poses (shells and per_shell follow from the list).

@@ -7,13 +7,19 @@
 #include <cstdio>
 #include <cstring>
 
+#include "io/share_dir.h"
+
 extern char** environ;
 
 namespace pmvs {
 
 std::string ScriptPath(const std::string& name) {
   if (!name.empty() && name[0] == '/') return name;
-  return std::string(PMVS_SOURCE_DIR) + "/scripts/" + name;
+  // The share folder (io/share_dir.h): the source tree for a build-tree binary, share/pmvs once
+  // installed. Without one, a path that says so, which the interpreter's error then shows.
+  const std::string& share = ShareDir();
+  return (share.empty() ? "<no pmvs share folder: " + ShareDirCandidates() + ">" : share) +
+         "/scripts/" + name;
 }
 
 ScriptResult RunPythonScript(const std::string& name, const std::vector<std::string>& args) {

@@ -11,7 +11,7 @@ namespace pmvs {
 // The interpreter every script runs under.
 inline constexpr const char* kPython = "/usr/bin/python3";
 
-// The path of scripts/NAME in the source tree this binary was built from; an absolute NAME is
+// The path of scripts/NAME in pmvs's share folder (io/share_dir.h); an absolute NAME is
 // returned as it is.
 std::string ScriptPath(const std::string& name);
 

@@ -1,7 +1,6 @@
 #include "io/versions.h"
 
 #include <mujoco/mujoco.h>
-#include <spdlog/version.h>
 
 #include <Eigen/Core>
 #include <opencv2/core/version.hpp>
@@ -48,7 +47,6 @@ nlohmann::json SoftwareVersions() {
 #endif
   j["nlohmann_json"] =
       Dotted(NLOHMANN_JSON_VERSION_MAJOR, NLOHMANN_JSON_VERSION_MINOR, NLOHMANN_JSON_VERSION_PATCH);
-  j["spdlog"] = Dotted(SPDLOG_VER_MAJOR, SPDLOG_VER_MINOR, SPDLOG_VER_PATCH);
   j["compiler"] = Compiler();
 #ifdef NDEBUG
   j["build_type"] = "release (NDEBUG)";

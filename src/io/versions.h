@@ -6,7 +6,7 @@
 namespace pmvs {
 
 // {"pmvs", "mujoco" (runtime mj_versionString), "mujoco_header", "eigen", "opencv", "yaml_cpp",
-//  "nlohmann_json", "spdlog", "compiler", "build_type"}.
+//  "nlohmann_json", "compiler", "build_type"}.
 nlohmann::json SoftwareVersions();
 
 }  // namespace pmvs

@@ -4,6 +4,7 @@
 // scenarios/README.md says what each key means.
 #include <cctype>
 #include <climits>
+#include <cstdio>
 #include <string>
 
 #include "robot/robot_model.h"
@@ -88,6 +89,14 @@ void Fields(FieldVisitor& v, Scenario& s) {
     p.Check(s.physics.timestep <= 1.0 / s.camera.rate_hz, "timestep",
             "must not exceed one camera frame (1 / camera.rate_hz = " +
                 std::to_string(1.0 / s.camera.rate_hz) + " s)");
+    // ... and at most 1e5 of them: a tiny step would make one frame take hours.
+    const double substeps = 1.0 / (s.camera.rate_hz * s.physics.timestep);
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "must give at most 1e5 physics steps per camera frame (at least %.3g s at "
+                  "camera.rate_hz = %g), got %g s (%.3g steps)",
+                  1e-5 / s.camera.rate_hz, s.camera.rate_hz, s.physics.timestep, substeps);
+    p.Check(substeps <= 1e5, "timestep", buf);
   });
   v.Struct("robot", s.robot);
   v.Struct("perturbations", s.perturbations);

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "io/share_dir.h"
 #include "io/strict_yaml.h"
 #include "scenario/scenario.h"
 #include "scenario/scenario_internal.h"
@@ -21,8 +22,10 @@ using strict_yaml::Context;
 using strict_yaml::Fail;
 using strict_yaml::MapReader;
 
-// Relative paths are looked up under the repository root first, then next to the scenario, so
-// that shipped scenarios name "models/..." and a user's scenario can sit beside its own files.
+// Relative paths are looked up next to the scenario file first, then in pmvs's share folder
+// (io/share_dir.h: the source tree for a build-tree binary, <prefix>/share/pmvs once installed),
+// so a user's scenario can sit beside its own files and the shipped ones name "models/...".
+// An empty scenario_dir (the built-in scenario, which has no file) looks in the share folder only.
 std::string ResolveFile(MapReader& r, const std::string& key, const std::string& fallback,
                         const fs::path& scenario_dir) {
   std::string rel = fallback;
@@ -33,16 +36,23 @@ std::string ResolveFile(MapReader& r, const std::string& key, const std::string&
   if (fs::path(rel).is_absolute()) {
     candidates.push_back(rel);
   } else {
-    candidates.push_back(fs::path(PMVS_SOURCE_DIR) / rel);
-    candidates.push_back(fs::absolute(scenario_dir / rel).lexically_normal());
+    if (!scenario_dir.empty()) {
+      candidates.push_back(fs::absolute(scenario_dir / rel).lexically_normal());
+    }
+    if (!ShareDir().empty()) candidates.push_back(fs::path(ShareDir()) / rel);
   }
   std::error_code ec;
+  std::string looked;
   for (const auto& c : candidates) {
     if (fs::is_regular_file(c, ec)) return fs::absolute(c).lexically_normal().string();
+    looked += (looked.empty() ? "" : " or ") + c.string();
   }
-  std::string looked = candidates[0].string();
-  if (candidates.size() > 1) looked += " or " + candidates[1].string();
-  Fail(r.ctx(), r.PathOf(key), node, "file not found: " + rel + " (looked for " + looked + ")");
+  std::string msg = "file not found: " + rel;
+  if (!looked.empty()) msg += " (looked for " + looked + ")";
+  if (ShareDir().empty() && !fs::path(rel).is_absolute()) {
+    msg += "; pmvs's share folder was not found (" + ShareDirCandidates() + ")";
+  }
+  Fail(r.ctx(), r.PathOf(key), node, msg);
 }
 
 Scenario ParseTree(YAML::Node root, const std::string& source, const fs::path& scenario_dir,
@@ -73,7 +83,11 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source_n
                        const std::vector<std::string>& sets) {
   return strict_yaml::ParseYamlDocument(yaml_text, source_name,
                                         [&](YAML::Node root, const fs::path& dir) {
-                                          return ParseTree(root, source_name, dir, sets);
+                                          // The built-in scenario (scenario_defaults.cc.in)
+                                          // has no folder of its own.
+                                          const fs::path files_dir =
+                                              source_name == "<default>" ? fs::path() : dir;
+                                          return ParseTree(root, source_name, files_dir, sets);
                                         });
 }
 

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# ctest install.relocated_run: an installed pmvs, its prefix moved after the install, runs the
+# default scenario to convergence with the source and build trees out of its reach: as root they
+# are hidden under empty tmpfs mounts in a private mount namespace (unshare), i.e. gone for the
+# run; elsewhere the run goes on without hiding them, and the test still checks that the
+# installed files name neither tree. 320x240 and --no-frames keep it to a few seconds.
+#   tests/install/relocated_run_test.sh SOURCE_DIR BUILD_DIR
+set -euo pipefail
+src=$(cd "$1" && pwd) build=$(cd "$2" && pwd)
+tmp=$(mktemp -d /tmp/pmvs_relocated_test.XXXXXX)
+trap 'rm -rf "$tmp"' EXIT
+cmake --install "$build" --prefix "$tmp/first" >"$tmp/install.log"
+mv "$tmp/first" "$tmp/moved"
+prefix=$tmp/moved
+[ ! -e "$prefix/bin/pmvs-share-dir" ] || { echo "the build tree's marker was installed" >&2; exit 1; }
+if grep -rlF -e "$src" -e "$build" "$prefix/bin" "$prefix/share"; then
+  echo "install.relocated_run: the installed files above name the source or build tree" >&2
+  exit 1
+fi
+mkdir "$tmp/work"
+run=(env -u PMVS_SHARE_DIR "$prefix/bin/pmvs" run --out "$tmp/work/run" --no-frames --quiet
+     --set camera.width=320 --set camera.height=240)
+if [ "$(id -u)" = 0 ] && unshare --mount --propagation private true 2>/dev/null; then
+  # The build tree first: it may lie inside the source tree.
+  hide='mount -t tmpfs -o size=1m none "$2" && mount -t tmpfs -o size=1m none "$1" &&
+        [ -z "$(ls -A "$1")" ] && cd "$3" && shift 3 && exec "$@"'
+  echo "running with $src and $build hidden (private mount namespace)"
+  set +e
+  unshare --mount --propagation private sh -c "$hide" sh "$src" "$build" "$tmp/work" "${run[@]}"
+  rc=$?
+  set -e
+else
+  echo "not root or no unshare: running without hiding the trees"
+  set +e
+  (cd "$tmp/work" && "${run[@]}")
+  rc=$?
+  set -e
+fi
+[ "$rc" = 0 ] || { echo "install.relocated_run: pmvs exited $rc (0 = converged)" >&2; exit 1; }
+status=$(/usr/bin/python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["status"])' \
+  "$tmp/work/run/summary.json")
+echo "installed, moved pmvs: status $status"
+[ "$status" = converged ]
+# The scene and texture it used came from the moved prefix.
+/usr/bin/python3 - "$tmp/work/run/summary.json" "$prefix/share/pmvs" <<'PY'
+import json, sys
+text = json.dumps(json.load(open(sys.argv[1])))
+assert sys.argv[2] + "/models/scene_plane.xml" in text, "the scene is not the installed one"
+PY
+echo "install.relocated_run: ok"
