@@ -7,6 +7,7 @@
 #include "campaign/campaign_runner.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/output_lock.h"
 #include "io/python_script.h"
 #include "io/summary_json.h"
 
@@ -71,6 +72,7 @@ CampaignOutcome MergeCampaigns(const std::vector<std::string>& dirs, const std::
   }
   const CampaignConfig c = FromJson(config);
   CheckWritableDir(out_dir);
+  const OutputLock lock(out_dir);
   std::vector<ResultRow> all;
   for (auto& [id, r] : rows) all.push_back(r);
   WriteJsonAtomic(out_dir + "/campaign.json", {{"config", config},

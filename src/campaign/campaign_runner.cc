@@ -9,6 +9,7 @@
 #include "control/servo_law.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/output_lock.h"
 #include "io/summary_json.h"
 #include "scenario/scenario.h"
 
@@ -151,6 +152,8 @@ CampaignOutcome Finish(const CampaignConfig& c, const CampaignOptions& opt, cons
 
 CampaignOutcome RunCampaign(const CampaignConfig& c, const CampaignOptions& opt) {
   Plan plan = CheckCampaign(c, opt);
+  // One process per folder (io/output_lock.h); the workers lock their own runs/*.
+  const OutputLock lock(plan.dir);
   PrepareFolder(c, opt, &plan);
   const PoolResult pool = RunWorkers(c, opt, &plan);
   return Finish(c, opt, plan, pool);

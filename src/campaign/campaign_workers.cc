@@ -1,5 +1,6 @@
 // The worker processes of a campaign: one `pmvs run` per run, fork + exec of this binary.
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -115,10 +116,15 @@ pid_t Launch(const std::string& exe, const CampaignConfig& c, const RunSpec& r,
 
 void AppendRow(int fd, ResultRow* row) {
   const std::string line = FormatRow(row);
-  // One write of the whole row (O_APPEND): a kill leaves the row or nothing.
+  // One write of the whole row (O_APPEND): a kill leaves the row or nothing. A full disk can take
+  // part of it: cut the file back to its last whole row, as io/csv_log.cc does.
+  struct stat st;
+  const off_t before = ::fstat(fd, &st) == 0 ? st.st_size : -1;
   const ssize_t n = ::write(fd, line.data(), line.size());
   if (n != static_cast<ssize_t>(line.size())) {
-    throw InputError(std::string("results.csv: cannot append a row: ") + std::strerror(errno));
+    const std::string why = n < 0 ? std::strerror(errno) : "short write (disk full?)";
+    if (n > 0 && before >= 0) (void)::ftruncate(fd, before);
+    throw InputError("results.csv: cannot append a row: " + why);
   }
 }
 

@@ -89,23 +89,32 @@ void CsvLog::EndRow() {
     throw std::logic_error(msg);
   }
   row_ += '\n';
-  Write(row_);
-  row_.clear();
+  std::string line;
+  line.swap(row_);
   cells_ = 0;
+  Write(line);
   ++rows_;
 }
 
 void CsvLog::Write(const std::string& line) {
   if (fd_ < 0) throw std::logic_error(path_ + ": log is closed");
-  // One write() of the whole line: with O_APPEND a regular file gets all of it or, on a
-  // failure such as a full disk, an error we report.
+  // A full disk can take part of a line (a short write) and refuse the rest: cut the file back
+  // to its last whole row before reporting, so the log stays valid (README, "log.csv").
   std::size_t done = 0;
   while (done < line.size()) {
     ssize_t n = ::write(fd_, line.data() + done, line.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) throw InputError(path_ + ": cannot write log: " + std::strerror(errno));
+    if (n < 0) {
+      const int err = errno;
+      const bool cut = ::ftruncate(fd_, static_cast<off_t>(bytes_)) == 0;
+      throw InputError(path_ + ": cannot write log: " + std::strerror(err) +
+                       (cut ? " (kept the " + std::to_string(rows_) + " whole rows written)"
+                            : std::string(" (and cannot cut the partial row: ") +
+                                  std::strerror(errno) + ")"));
+    }
     done += static_cast<std::size_t>(n);
   }
+  bytes_ += line.size();
 }
 
 void CsvLog::Flush() {

@@ -1,7 +1,9 @@
 // A CSV log with named columns, written one whole row per write() call, so that a run killed at
-// any moment leaves a valid file whose last line is a complete row.
+// any moment leaves a valid file whose last line is a complete row. A write that fails part-way
+// (a full disk) is cut back to the last whole row before the error is thrown.
 #pragma once
 #include <Eigen/Core>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -52,6 +54,7 @@ class CsvLog {
   std::string row_;
   int cells_ = 0;
   std::int64_t rows_ = 0;
+  std::size_t bytes_ = 0;  // file size after the last whole line
 };
 
 }  // namespace pmvs

@@ -9,6 +9,8 @@
 
 #include "control/servo_law.h"
 #include "core/plane_warp.h"
+#include "io/atomic_file.h"
+#include "io/output_lock.h"
 #include "io/summary_json.h"
 #include "io/versions.h"
 #include "loop/failure_cause.h"
@@ -40,10 +42,17 @@ double PlaneDistance(const Eigen::Isometry3d& camera_T_target) {
   return -camera_T_target.inverse().translation().z();
 }
 
+// One process per output folder (io/output_lock.h), taken before anything in it is touched.
+std::unique_ptr<OutputLock> LockOutput(const std::string& dir) {
+  CheckWritableDir(dir);
+  return std::make_unique<OutputLock>(dir);
+}
+
 struct Run {
   Run(const Scenario& s, const RunOptions& o)
       : sc(s),
         opt(o),
+        lock(LockOutput(o.out_dir.empty() ? s.output.dir : o.out_dir)),
         dir(RunRecorder::CheckOutput(o.out_dir.empty() ? s.output.dir : o.out_dir, o)),
         law(MakeServoLaw(s.servo)),
         world(CreateServoWorld(s)),
@@ -52,6 +61,7 @@ struct Run {
 
   const Scenario& sc;
   const RunOptions& opt;
+  std::unique_ptr<OutputLock> lock;  // held until the run ends
   std::string dir;
   std::unique_ptr<ServoLaw> law;
   std::unique_ptr<ServoWorld> world;

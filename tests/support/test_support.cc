@@ -1,10 +1,14 @@
 #include "test_support.h"
 
 #include <fcntl.h>
+#include <sched.h>
+#include <sys/mount.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -56,6 +60,19 @@ int RunPmvs(const std::vector<std::string>& args, const std::vector<std::string>
   int status = 0;
   waitpid(pid, &status, 0);
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+std::string MountPrivateTmpfs(const std::string& dir, const std::string& size) {
+  if (unshare(CLONE_NEWNS) != 0) return std::string("unshare(CLONE_NEWNS): ") + std::strerror(errno);
+  // Private propagation: the tmpfs must not appear in (or outlive us in) the parent namespace.
+  if (mount("none", "/", nullptr, MS_REC | MS_PRIVATE, nullptr) != 0) {
+    return std::string("mount --make-rprivate /: ") + std::strerror(errno);
+  }
+  const std::string opts = "size=" + size + ",mode=0755";
+  if (mount("tmpfs", dir.c_str(), "tmpfs", 0, opts.c_str()) != 0) {
+    return "mount -t tmpfs -o " + opts + " " + dir + ": " + std::strerror(errno);
+  }
+  return "";
 }
 
 size_t CsvCellCount(const std::string& line) {

@@ -23,6 +23,10 @@ size_t CsvCellCount(const std::string& line);
 // Expects a CSV file with a header, every row of the header's cell count, and a final newline (no
 // torn row). Returns the number of data rows.
 int ExpectCompleteCsv(const std::string& path);
+// Mounts a tmpfs of `size` bytes (e.g. "300k") on the folder `dir`, in a mount namespace of this
+// process's own (unshare), so the mount goes away with the process, and the children that it starts
+// see it. Returns "" on success, otherwise why not (not root, no CAP_SYS_ADMIN): skip then.
+std::string MountPrivateTmpfs(const std::string& dir, const std::string& size);
 
 }  // namespace pmvs::test
 
