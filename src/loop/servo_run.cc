@@ -6,6 +6,8 @@
 #include "loop/servo_run.h"
 
 #include <cmath>
+#include <memory>
+#include <string>
 
 #include "control/servo_law.h"
 #include "core/plane_warp.h"
