@@ -24,7 +24,8 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
-// The default scenario at 160x120 with a gain so small that it runs until stopped.
+// The default scenario at 160x120 with a gain so small, and the stop rules that would end a slow
+// run (settle, no_progress, growth) off, that it runs until stopped.
 std::vector<std::string> EndlessRun(const std::string& dir) {
   return {"run",
           "--out",
@@ -38,7 +39,13 @@ std::vector<std::string> EndlessRun(const std::string& dir) {
           "--set",
           "servo.gain=0.001",
           "--set",
-          "servo.max_iterations=100000000"};
+          "servo.max_iterations=100000000",
+          "--set",
+          "servo.stop.settle_frames=0",
+          "--set",
+          "servo.stop.no_progress_frames=0",
+          "--set",
+          "servo.stop.growth_frames=0"};
 }
 
 pid_t Spawn(const std::vector<std::string>& args, const std::string& log_path) {
