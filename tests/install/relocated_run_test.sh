@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # ctest install.relocated_run: an installed pmvs, its prefix moved after the install, runs the
-# default scenario to convergence with the source and build trees out of its reach: as root they
+# default scenario to the desired pose (converged or settled, < 1 mm and < 0.1 deg) with the
+# source and build trees out of its reach: as root they
 # are hidden under empty tmpfs mounts in a private mount namespace (unshare), i.e. gone for the
 # run; elsewhere the run goes on without hiding them, and the test still checks that the
 # installed files name neither tree. 320x240 and --no-frames keep it to a few seconds.
@@ -36,11 +37,17 @@ else
   rc=$?
   set -e
 fi
-[ "$rc" = 0 ] || { echo "install.relocated_run: pmvs exited $rc (0 = converged)" >&2; exit 1; }
-status=$(/usr/bin/python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["status"])' \
-  "$tmp/work/run/summary.json")
-echo "installed, moved pmvs: status $status"
-[ "$status" = converged ]
+# 0 converged; 1 another status: the stop policy may call the same end "settled" (docs/reliability.md).
+[ "$rc" -le 1 ] || { echo "install.relocated_run: pmvs exited $rc" >&2; exit 1; }
+/usr/bin/python3 - "$tmp/work/run/summary.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+e = s["final_pose_error"]
+print(f"installed, moved pmvs: status {s['status']}, {e['translation_norm_mm']:.3f} mm, "
+      f"{e['rotation_norm_deg']:.4f} deg")
+assert s["status"] in ("converged", "settled"), s["status"]
+assert e["translation_norm_mm"] < 1.0 and e["rotation_norm_deg"] < 0.1, "not at the desired pose"
+PY
 # The scene and texture it used came from the moved prefix.
 /usr/bin/python3 - "$tmp/work/run/summary.json" "$prefix/share/pmvs" <<'PY'
 import json, sys
