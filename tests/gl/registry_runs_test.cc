@@ -1,6 +1,6 @@
-// Every registry entry runs: each feature, each servo law and each perturbation (with the example
-// scenarios/README.md gives for it) in a short servo run of the default scenario at 160x120. A run
-// must get through its frames or stop with a status, without an error;
+// Every registry entry runs: each feature, each servo law, each robot model and each perturbation
+// (with the example scenarios/README.md gives for it) in a short servo run of the default scenario
+// at 160x120. A run must get through its frames or stop with a status, without an error;
 // tests/unit/registries_test.cc checks that each entry is documented and parses.
 #include <gtest/gtest.h>
 
@@ -11,6 +11,7 @@
 #include "control/servo_law.h"
 #include "features/feature.h"
 #include "perturb/perturbations.h"
+#include "robot/robot_model.h"
 #include "run_support.h"
 #include "scenario/scenario.h"
 #include "schema_support.h"
@@ -54,6 +55,15 @@ TEST(RegistryRuns, EveryLaw) {
     test::RunOutcome r;
     ASSERT_NO_THROW(r = test::RunQuiet(s, "registry_law_" + law.name)) << law.name;
     EXPECT_EQ(r.iterations, 15) << law.name << " stopped early: " << r.status;
+  }
+}
+
+TEST(RegistryRuns, EveryRobotModel) {
+  for (const RobotModelInfo& robot : RobotModelRegistry()) {
+    const Scenario s = Short("", {"robot.model=" + robot.name});
+    test::RunOutcome r;
+    ASSERT_NO_THROW(r = test::RunQuiet(s, "registry_robot_" + robot.name)) << robot.name;
+    EXPECT_EQ(r.iterations, 15) << robot.name << " stopped early: " << r.status;
   }
 }
 

@@ -49,7 +49,9 @@ TEST(Exposure, GainKConvergesAtDepthSqrtKZstar) {
   const test::RunOutcome ref = test::RunQuiet(Baseline({}), "exposure_ref");
   const test::RunOutcome o =
       test::RunQuiet(Baseline({"perturbations.exposure={gain: 0.8}"}), "exposure_gain");
-  ASSERT_TRUE(o.status == "converged" || o.status == "max_iterations") << o.status;
+  // Arrived: converged, settled (still, the error no longer falling) or out of frames at the goal.
+  ASSERT_TRUE(o.status == "converged" || o.status == "settled" || o.status == "max_iterations")
+      << o.status;
   const double depth = zstar - o.t_mm(2) / 1000.0;  // z < 0 is farther from the target
   std::printf("  exposure gain %.2f: final depth %.4f m, sqrt(k) Z* = %.4f m\n", k, depth,
               std::sqrt(k) * zstar);

@@ -1,7 +1,8 @@
 // Every registry, walked entry by entry: each entry is documented and parses. The registries are
 // the features (src/features/feature_list.inc), the servo laws (src/control/law_list.inc), the
-// perturbations (src/perturb/perturbation_list.inc), the subcommands (src/app/command_list.inc,
-// through the binary's help) and the run statuses (src/loop/run_status.cc).
+// perturbations (src/perturb/perturbation_list.inc), the robot models (src/robot/robot_list.inc),
+// the subcommands (src/app/command_list.inc, through the binary's help) and the run statuses
+// (src/loop/run_status.cc).
 // tests/gl/registry_runs_test.cc runs each entry.
 #include <gtest/gtest.h>
 
@@ -14,6 +15,7 @@
 #include "features/feature.h"
 #include "loop/run_status.h"
 #include "perturb/perturbations.h"
+#include "robot/robot_model.h"
 #include "scenario/scenario.h"
 #include "schema_support.h"
 #include "test_support.h"
@@ -74,6 +76,19 @@ TEST(Registries, PerturbationsAreDocumentedWithExamplesThatParse) {
           << path << "'s example leaves it at its default:\n"
           << yaml;
     }
+  }
+}
+
+TEST(Registries, RobotModelsAreDocumentedAndParse) {
+  const std::string row = test::TableRow(kScenarioDoc, "robot.model");
+  ASSERT_FALSE(row.empty()) << "no `robot.model` row in scenarios/README.md";
+  ASSERT_GE(RobotModelRegistry().size(), 2u);
+  for (const RobotModelInfo& robot : RobotModelRegistry()) {
+    EXPECT_NE(row.find("`" + robot.name + "`"), std::string::npos) << robot.name;
+    EXPECT_FALSE(robot.description.empty()) << robot.name;
+    EXPECT_TRUE(std::ifstream(test::SourcePath("models/" + robot.mjcf)).good()) << robot.mjcf;
+    const Scenario s = ParseScenario("", "x.yaml", {"robot.model=" + robot.name});
+    EXPECT_EQ(s.robot.model, robot.name);
   }
 }
 
