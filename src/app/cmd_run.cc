@@ -41,7 +41,10 @@ int Run(const RunArgs& a) {
       return kExitRunFailed;
     }
   }
-  return r.status == RunStatus::kConverged ? kExitOk : kExitRunFailed;
+  // Arrived: converged, or settled (the error stopped falling with the camera at rest; how close
+  // to the goal is the pose error's to say, docs/stop_rules.md).
+  const bool arrived = r.status == RunStatus::kConverged || r.status == RunStatus::kSettled;
+  return arrived ? kExitOk : kExitRunFailed;
 }
 
 }  // namespace

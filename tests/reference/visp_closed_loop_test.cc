@@ -4,7 +4,7 @@
 // moments law with full-turn alpha (ViSP's alpha rule) on the free-flying camera, rendered by
 // MuJoCo. The scene is the convergence-domain campaign's: 320x240, fovy 45 deg, natural.png
 // 0.4 m wide, Z* = 0.8 m, rz* = 10 deg, lambda = 0.5, 25 Hz (ViSP's 40 ms sampling). The poses
-// are five of the moments law's failures on the gantry in docs/convergence_domain/results.csv,
+// are five of the moments law's failures on the gantry in docs/convergence_domain/before/results.csv (the first campaign),
 // one per failure class there, and one easy pose. Both must succeed (< 1 mm, < 0.1 deg), and
 // reach |s - s*| < 1e-3 within 15 % of each other's iteration count (measured: 0-13 %; the
 // renderers differ: ViSP samples the texture bilinearly without anti-aliasing, MuJoCo mipmaps and
@@ -23,7 +23,7 @@ namespace pmvs {
 namespace {
 
 struct RefPose {
-  const char* name;  // the run id in docs/convergence_domain/results.csv and its old verdict
+  const char* name;  // the run id in docs/convergence_domain/before/results.csv (the first campaign) and its old verdict
   Eigen::Vector3d dT, dR;
 };
 
