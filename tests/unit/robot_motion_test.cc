@@ -1,0 +1,91 @@
+// How the robot models move the camera, without rendering (src/robot/robot_model.h): the scene is
+// loaded and the model made exactly as a run makes them, and only the renderer is left out.
+// free_camera moves by the exponential map of the held twist; the gantry's twist tracking is
+// measured on its real path (mj_step with mjcb_control mapping the twist through the site
+// Jacobian every physics step), small when nothing binds and equal to the joint-velocity
+// scaling when a limit does.
+#include <algorithm>
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "core/pose.h"
+#include "loop/servo_world.h"
+#include "robot/robot_model.h"
+#include "robot/scene_loader.h"
+#include "scenario/scenario.h"
+#include "scenario/scenario_poses.h"
+
+namespace pmvs {
+namespace {
+
+struct Rig {
+  Scene scene;
+  std::unique_ptr<RobotModel> robot;
+};
+
+Rig MakeRig(const std::string& model, std::vector<std::string> sets = {}) {
+  sets.push_back("robot.model=" + model);
+  const Scenario s = LoadDefaultScenario(sets);
+  const RobotModelInfo& info = FindRobotModel(model);
+  SceneOptions so;
+  so.scene_path = s.scene;
+  so.texture_path = s.texture;
+  so.robot_mjcf = info.mjcf;
+  Rig r;
+  r.scene = LoadScene(so);
+  r.scene.model->opt.timestep = s.physics.timestep;
+  r.robot = info.make(r.scene.model.get(), r.scene.data.get(), r.scene.site_id, s);
+  r.robot->Place(BodyToCvTarget(TargetWorldPose(s)) * DesiredTargetPose(s).inverse());
+  return r;
+}
+
+Vector6d SomeTwist() { return (Vector6d() << 0.03, -0.02, 0.02, 0.1, -0.08, 0.15).finished(); }
+
+TEST(RobotMotion, FreeCameraMovesByTheExponentialMapOfTheHeldTwist) {
+  Rig r = MakeRig("free_camera");
+  const Eigen::Isometry3d T0 = r.robot->CameraPose();
+  const double dt = 1.0 / 30;
+  double worst = 0;
+  for (int i = 0; i < 30; ++i) {
+    const FrameMotion f = r.robot->Move(SomeTwist(), dt);
+    worst = std::max(worst, f.tracking_error);
+    EXPECT_FALSE(f.joint_limit);
+  }
+  const Eigen::Isometry3d expected = T0 * ExpTwist(SomeTwist(), 30 * dt);
+  const Eigen::Isometry3d T = r.robot->CameraPose();
+  EXPECT_LT((T.translation() - expected.translation()).norm(), 1e-9);
+  EXPECT_LT(ThetaU(T.linear().transpose() * expected.linear()).norm(), 1e-9);
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_NEAR(r.scene.data->time, 1.0, 1e-12);
+  EXPECT_TRUE(r.robot->JointPositions().array().isNaN().all());
+}
+
+// 30 frames of one twist from rest. Median over frames 1..29 (frame 0 accelerates from rest).
+TEST(RobotMotion, GantryTwistTrackingOnTheRealPhysicsPath) {
+  for (const double limit : {0.0, 0.02}) {
+    std::vector<std::string> sets;
+    if (limit > 0) sets.push_back("robot.joint_velocity_limit=" + std::to_string(limit));
+    Rig r = MakeRig("gantry", sets);
+    std::vector<double> e;
+    double scale = 1;
+    for (int i = 0; i < 30; ++i) {
+      const FrameMotion f = r.robot->Move(SomeTwist(), 1.0 / 30);
+      if (i > 0) e.push_back(f.tracking_error);
+      scale = f.velocity_scale;
+    }
+    std::sort(e.begin(), e.end());
+    std::printf("[robot] gantry, joint velocity limit %g: tracking error median %.2e, max %.2e, "
+                "velocity scale %.3f\n", limit, e[e.size() / 2], e.back(), scale);
+    if (limit == 0) {
+      EXPECT_LT(e.back(), 1e-3);
+      EXPECT_EQ(scale, 1.0);
+    } else {
+      EXPECT_LT(scale, 0.5);
+      EXPECT_NEAR(e[e.size() / 2], 1 - scale, 0.02);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace pmvs
