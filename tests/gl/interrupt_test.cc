@@ -81,10 +81,13 @@ class RunSignal : public ::testing::TestWithParam<int> {};
 TEST_P(RunSignal, LeavesInterruptedSummaryAndValidLog) {
   const int sig = GetParam();
   const std::string dir = test::ScratchDir("interrupt_run");
-  // Never converges on its own: a tiny tolerance and 100000 frames.
+  // Never ends on its own: a tiny tolerance, 100000 frames, and the settle and no-progress rules
+  // off (docs/stop_rules.md), so only the signal can stop it.
   const pid_t pid = Spawn({"run", "--quiet", "--no-frames", "--out", dir + "/run", "--set",
                            "camera.width=320", "--set", "camera.height=240", "--set",
-                           "servo.max_iterations=100000", "--set", "servo.tolerance=1e-300"},
+                           "servo.max_iterations=100000", "--set", "servo.tolerance=1e-300",
+                           "--set", "servo.stop.settle_frames=0", "--set",
+                           "servo.stop.no_progress_frames=0"},
                           dir + "/output.txt");
   // The handlers are installed before log.csv is created: wait for a few rows, then ~1 s.
   ASSERT_TRUE(WaitLines(dir + "/run/log.csv", 3, 60s)) << test::Slurp(dir + "/output.txt");
