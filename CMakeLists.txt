@@ -8,7 +8,9 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-option(PMVS_NATIVE "Compile for this CPU (-march=native): the moment kernels use AVX2/FMA" ON)
+# Off by default: the binary runs on any x86-64 CPU, and the moment kernels pick AVX2 or AVX-512
+# at start-up (src/core/simd_dispatch.h). ON compiles everything for this CPU only.
+option(PMVS_NATIVE "Compile for this CPU only (-march=native)" OFF)
 option(PMVS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PMVS_BUILD_TESTS "Build the tests" ON)
 option(PMVS_BUILD_BENCH "Build the benchmarks" ON)
@@ -52,7 +54,30 @@ endmacro()
 
 # Math core: images, moments, features, interaction matrices. No MuJoCo, no GL.
 pmvs_sources(PMVS_MATH_SRC core moments features)
+# The moment kernels (src/moments/moment_kernels.h), one file per instruction set, each with its
+# own flags; -ffp-contract=off so that no compiler-made FMA changes the canonical order. On other
+# CPUs than x86-64 only the scalar set is built.
+set(_k ${CMAKE_CURRENT_SOURCE_DIR}/src/moments)
+set_source_files_properties(${_k}/kernels_scalar.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/core/dark_background.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set(PMVS_X86_KERNELS ON)
+  # GCC 12 warns inside its own avx512fintrin.h (_mm512_extractf64x4_pd's undefined source).
+  set(_k512_warn $<$<CXX_COMPILER_ID:GNU>:-Wno-uninitialized>)
+  set_source_files_properties(${_k}/kernels_avx2.cc PROPERTIES
+    COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=off")
+  set_source_files_properties(${_k}/kernels_avx512_bw.cc PROPERTIES
+    COMPILE_OPTIONS "-mavx2;-mfma;-mavx512f;-mavx512bw;-ffp-contract=off;${_k512_warn}")
+  set_source_files_properties(${_k}/kernels_avx512_vnni.cc PROPERTIES
+    COMPILE_OPTIONS "-mavx2;-mfma;-mavx512f;-mavx512bw;-mavx512vnni;-ffp-contract=off;${_k512_warn}")
+else()
+  list(REMOVE_ITEM PMVS_MATH_SRC ${_k}/kernels_avx2.cc ${_k}/kernels_avx512_bw.cc
+    ${_k}/kernels_avx512_vnni.cc)
+endif()
 add_library(pmvs_math STATIC ${PMVS_MATH_SRC})
+if(PMVS_X86_KERNELS)
+  target_compile_definitions(pmvs_math PRIVATE PMVS_X86_KERNELS=1)
+endif()
 # Installed headers live in include/pmvs/<layer>/ and include each other as "layer/x.h".
 target_include_directories(pmvs_math PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pmvs>)

@@ -4,15 +4,20 @@
 // Targets (docs/benchmarks.md): pmvs order 5 <= cv::moments order 3, and >= 50x faster than ViSP.
 // Run: scripts/bench (results in docs/benchmarks.md).
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <random>
+#include <string>
 
 #include <benchmark/benchmark.h>
 #include <opencv2/imgproc.hpp>
 
 #include "core/dark_background.h"
+#include "core/error.h"
 #include "core/image.h"
 #include "core/intrinsics.h"
 #include "moments/moments.h"
+#include "core/simd_dispatch.h"
 
 #ifdef PMVS_HAVE_VISP
 #include <visp3/core/vpCameraParameters.h>
@@ -60,6 +65,36 @@ void BM_PmvsMoments(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * kW * kH);
 }
 BENCHMARK(BM_PmvsMoments)->Name("pmvs_ComputeMoments/order")->DenseRange(3, 6)->Unit(benchmark::kMicrosecond);
+
+// Order 5 with each kernel set this CPU runs (core/simd_dispatch.h), forced per call; the
+// benchmarks above use the one chosen at start-up (the context line "moment_kernels").
+void BM_PmvsMomentsPath(benchmark::State& state, pmvs::SimdPath path) {
+  const pmvs::Gray8Image& img = Image();
+  pmvs::MomentOptions opt;
+  opt.order = 5;
+  opt.simd = path;
+  for (auto _ : state) {
+    pmvs::Moments m = pmvs::ComputeMoments(img, kK, opt);
+    benchmark::DoNotOptimize(m(0, 0));
+  }
+  state.SetItemsProcessed(state.iterations() * kW * kH);
+}
+const bool kPathBenchmarks = [] {
+  try {
+    pmvs::ActiveSimdPath();
+  } catch (const pmvs::InputError& e) {  // a bad PMVS_SIMD
+    std::fprintf(stderr, "moments_bench: error: %s\n", e.what());
+    std::exit(2);
+  }
+  for (pmvs::SimdPath p : pmvs::SupportedSimdPaths()) {
+    benchmark::RegisterBenchmark(
+        (std::string("pmvs_ComputeMoments_kernels/order5/") + pmvs::SimdPathName(p)).c_str(),
+        BM_PmvsMomentsPath, p)
+        ->Unit(benchmark::kMicrosecond);
+  }
+  benchmark::AddCustomContext("moment_kernels", pmvs::SimdPathName(pmvs::ActiveSimdPath()));
+  return true;
+}();
 
 // servo.black_level's cost (core/dark_background.h): the 5 x 5 mask on the same image as float,
 // then the moments of the masked, non-integer image (the double path), against the same float

@@ -67,6 +67,11 @@ else()
   message(WARNING "ViSP not found: the ViSP reference tests are not built")
 endif()
 
+# The AVX kernel objects export their kernel tables only (src/moments/moment_kernels.h).
+add_test(NAME moments.kernel_symbols
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/unit/kernel_symbols_test.sh $<TARGET_FILE:pmvs_math>)
+set_tests_properties(moments.kernel_symbols PROPERTIES LABELS "unit;math" SKIP_RETURN_CODE 77)
+
 # tests/python: pytest tests of the report code (scripts/pmvs_report, scripts/campaign_plot.py)
 # with Debian's python3-pytest; and docs/results.md, regenerated from the committed results files
 # by scripts/results, must equal the committed one. Labels "unit;python".

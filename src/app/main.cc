@@ -5,6 +5,8 @@
 
 #include "app/command.h"
 #include "core/error.h"
+#include "io/versions.h"
+#include "core/simd_dispatch.h"
 
 namespace pmvs::app {
 #define PMVS_COMMAND(factory) CommandAction factory(CLI::App& app);
@@ -14,7 +16,16 @@ namespace pmvs::app {
 
 int main(int argc, char** argv) {
   using namespace pmvs::app;
+  // The moment kernels are chosen once, here, from the CPU or PMVS_SIMD (core/simd_dispatch.h):
+  // a bad PMVS_SIMD stops every command before it starts.
+  try {
+    pmvs::ActiveSimdPath();
+  } catch (const pmvs::InputError& e) {
+    std::fprintf(stderr, "pmvs: error: %s\n", e.what());
+    return kExitUsage;
+  }
   CLI::App app{"pmvs: photometric-moment visual servoing testbed"};
+  app.set_version_flag("--version", pmvs::VersionLine(), "Print the version and the moment kernels in use");
   app.require_subcommand(0, 1);
   std::vector<std::pair<CLI::App*, CommandAction>> commands;
   const std::vector<CommandFactory> factories = {

@@ -19,9 +19,13 @@
 // docs/robustness.md, "Beyond the paper: the dark-background mask".
 #pragma once
 #include "core/image.h"
+#include "core/simd_dispatch.h"
 
 namespace pmvs {
 
 GrayImage MaskDarkBackground(const GrayImage& image, double level);
+// With the loops of a given instruction set (the scalar ones where this CPU lacks it); every set
+// gives the same image bit for bit (tests/unit/moments_simd_test.cc).
+GrayImage MaskDarkBackground(const GrayImage& image, double level, SimdPath path);
 
 }  // namespace pmvs

@@ -6,6 +6,8 @@
 #include <opencv2/core/version.hpp>
 #include <string>
 
+#include "core/simd_dispatch.h"
+
 namespace pmvs {
 namespace {
 
@@ -32,6 +34,11 @@ std::string Dotted(int a, int b, int c) {
 
 }  // namespace
 
+std::string VersionLine() {
+  return std::string("pmvs ") + kPmvsVersion + " (moment kernels: " +
+         SimdPathName(ActiveSimdPath()) + ")";
+}
+
 nlohmann::json SoftwareVersions() {
   nlohmann::json j;
   j["pmvs"] = kPmvsVersion;
@@ -48,6 +55,8 @@ nlohmann::json SoftwareVersions() {
   j["nlohmann_json"] =
       Dotted(NLOHMANN_JSON_VERSION_MAJOR, NLOHMANN_JSON_VERSION_MINOR, NLOHMANN_JSON_VERSION_PATCH);
   j["compiler"] = Compiler();
+  // The moment kernels in use (core/simd_dispatch.h): the same binary picks them per CPU.
+  j["simd"] = SimdPathName(ActiveSimdPath());
 #ifdef NDEBUG
   j["build_type"] = "release (NDEBUG)";
 #else

@@ -2,9 +2,11 @@
 // coordinates x = (u - cx) / fx, y = (v - cy) / fy with the pixel area element dA = 1 / (fx fy).
 #pragma once
 #include <Eigen/Core>
+#include <optional>
 
 #include "core/image.h"
 #include "core/intrinsics.h"
+#include "core/simd_dispatch.h"
 
 namespace pmvs {
 
@@ -19,6 +21,8 @@ struct MomentOptions {
   double intensity_scale = 1.0 / 255;  // I = scale * pixel value; 1/255 maps 8-bit to [0, 1]
   bool pixel_area = true;         // multiply by dA = 1/(fx fy); false gives plain pixel sums
   Roi roi;                        // empty: every pixel
+  // The kernels (core/simd_dispatch.h); empty: ActiveSimdPath(). All give the same moments.
+  std::optional<SimdPath> simd;
 };
 
 // The moments m_pq for p + q <= order, stored as m(p, q).
