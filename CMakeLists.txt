@@ -14,6 +14,7 @@ option(PMVS_NATIVE "Compile for this CPU only (-march=native)" OFF)
 option(PMVS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PMVS_BUILD_TESTS "Build the tests" ON)
 option(PMVS_BUILD_BENCH "Build the benchmarks" ON)
+option(PMVS_BUILD_PYTHON "Build the Python module (python/, docs/python.md) when pybind11 and Python 3's development files are found" ON)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 # GCC 12 reports false positives inside its own AVX-512 headers when Eigen is vectorised.
@@ -102,6 +103,9 @@ target_compile_definitions(pmvs_sim PRIVATE PMVS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(pmvs_sim PUBLIC pmvs_math mujoco::mujoco PkgConfig::OSMESA ${CMAKE_DL_LIBS}
   ${OpenCV_LIBS} yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
 
+# The Python module (python/) links both libraries into a shared object.
+set_target_properties(pmvs_math pmvs_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 pmvs_sources(PMVS_APP_SRC app)
 add_executable(pmvs ${PMVS_APP_SRC})
 target_link_libraries(pmvs PRIVATE pmvs_sim CLI11::CLI11)
@@ -110,6 +114,20 @@ target_compile_options(pmvs PRIVATE -O1)
 
 include(cmake/pmvs_install.cmake)
 include(cmake/pmvs_package.cmake)
+
+if(PMVS_BUILD_PYTHON)
+  # Debian's interpreter, the one with numpy (docs/python.md), not whatever python3 is first.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG QUIET)
+  if(Python3_FOUND AND pybind11_FOUND)
+    add_subdirectory(python)
+  else()
+    message(STATUS "pybind11 or Python 3's development files not found: no Python module")
+  endif()
+endif()
 
 if(PMVS_BUILD_TESTS)
   enable_testing()

@@ -10,10 +10,10 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 # A build-tree executable finds the shipped files in the source tree through this marker, written
-# next to each build-tree executable (the app, the tests, the benchmarks). It is never installed,
+# next to each build-tree executable (the app, the tests, the benchmarks) and the Python module. It is never installed,
 # so an installed pmvs cannot reach the source tree; the path is data, not compiled in, so the
 # libraries hold no path of the machine that built them.
-foreach(_dir "" tests bench)
+foreach(_dir "" tests bench python)
   file(WRITE ${PROJECT_BINARY_DIR}/${_dir}/pmvs-share-dir "${PROJECT_SOURCE_DIR}\n")
 endforeach()
 

@@ -81,6 +81,15 @@ add_test(NAME results_md_is_current COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DI
 set_tests_properties(python_report_code results_md_is_current PROPERTIES LABELS "unit;python"
   ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
 
+# tests/pymodule: pytest tests of the Python module (`import pmvs`, docs/python.md) against the
+# command line. Labels "python;gl" (they render).
+if(TARGET pmvs_python)
+  add_test(NAME python_module
+    COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/pymodule)
+  set_tests_properties(python_module PROPERTIES LABELS "python;gl" TIMEOUT 900
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PMVS_BINARY=$<TARGET_FILE:pmvs>;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
+endif()
+
 # tests/install/: cmake --install into a temporary prefix, then use it as an outsider would
 # (cmake/pmvs_install.cmake). Label "install"; relocated_run renders, so also "gl".
 add_test(NAME install.consumer

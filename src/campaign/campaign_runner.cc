@@ -37,11 +37,12 @@ namespace {
 namespace fs = std::filesystem;
 
 void CheckLaws(const CampaignConfig& c) {
+  const std::vector<std::string> names = ServoLawNames();  // runtime laws too (servo_law.h)
   std::string known;
-  for (const auto& info : ServoLawRegistry()) known += (known.empty() ? "" : ", ") + info.name;
+  for (const std::string& name : names) known += (known.empty() ? "" : ", ") + name;
   for (std::size_t i = 0; i < c.laws.size(); ++i) {
     bool found = false;
-    for (const auto& info : ServoLawRegistry()) found = found || info.name == c.laws[i];
+    for (const std::string& name : names) found = found || name == c.laws[i];
     if (!found) {
       throw InputError(c.source + ": laws[" + std::to_string(i) + "]: unknown law \"" + c.laws[i] +
                        "\" (registered: " + known + "); nothing was run");
@@ -71,6 +72,10 @@ Plan CheckCampaign(const CampaignConfig& c, const CampaignOptions& opt) {
   CheckScenarios(c, p.all);
   if (opt.out_dir.empty()) throw InputError("--out: a campaign needs an output folder");
   if (opt.jobs < 1) throw InputError("--jobs must be at least 1");
+  if (opt.run_here && opt.jobs != 1) {
+    throw InputError("--jobs " + std::to_string(opt.jobs) +
+                     ": runs made in this process go one at a time (jobs 1)");
+  }
   p.dir = opt.out_dir;
   CheckWritableDir(p.dir);
   p.results = p.dir + "/results.csv";

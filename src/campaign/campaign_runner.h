@@ -1,4 +1,5 @@
-// Running a campaign with N worker processes, and merging the folders of its shards.
+// Running a campaign with N worker processes (or in this process, CampaignOptions::run_here), and
+// merging the folders of its shards.
 // One servo run per process (MuJoCo's control callback and the GL backend are per process), so
 // every run is a fork + exec of this binary's own `pmvs run`, with LP_NUM_THREADS=1 (one llvmpipe
 // thread per worker). The parent alone writes DIR/results.csv: one append per whole row, then a
@@ -25,6 +26,17 @@ struct CampaignOptions {
   bool resume = false;
   bool plot = true;
   MessageSink progress;  // empty: no progress lines
+  // The worker executable, a pmvs binary (`pmvs run`); empty: this executable (/proc/self/exe).
+  // A program that is not pmvs (the Python module) names one.
+  std::string worker_exe;
+  // Set: every run is made in this process, one at a time, by this function (the Python module,
+  // for laws that exist only in its process: python/py_campaign.cc), instead of by workers; jobs
+  // must then be 1. It runs the scenario with the --set strings into run_dir, as `pmvs run
+  // SCENARIO --out RUN_DIR --no-frames --quiet --set ...` would, and leaves no summary.json when
+  // it fails (the run is then "crashed").
+  std::function<void(const std::string& scenario, const std::vector<std::string>& sets,
+                     const std::string& run_dir)>
+      run_here;
 };
 
 struct CampaignOutcome {

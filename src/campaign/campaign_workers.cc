@@ -1,4 +1,5 @@
-// The worker processes of a campaign: one `pmvs run` per run, fork + exec of this binary.
+// The worker processes of a campaign: one `pmvs run` per run, fork + exec of this binary (or of
+// CampaignOptions::worker_exe); or, with CampaignOptions::run_here, the runs one at a time here.
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -154,10 +155,31 @@ void Collect(const CampaignConfig& c, const CampaignOptions& opt, const Worker& 
                   row.wall_s));
 }
 
+// The runs one at a time in this process (CampaignOptions::run_here).
+void RunHere(const CampaignConfig& c, const CampaignOptions& opt, int fd, Plan* p,
+             PoolResult* pool) {
+  for (const RunSpec& r : p->pending) {
+    if (InterruptRequested()) break;
+    Worker w{r, p->dir + "/" + RunDirName(r.run_id), Clock::now()};
+    fs::create_directories(w.run_dir);
+    fs::remove(w.run_dir + "/summary.json");
+    try {
+      opt.run_here(c.base_path, RunSets(c, r), w.run_dir);
+    } catch (const std::exception& e) {
+      fs::remove(w.run_dir + "/summary.json");
+      if (FILE* log = std::fopen((w.run_dir + "/run.log").c_str(), "w")) {
+        std::fprintf(log, "%s\n", e.what());
+        std::fclose(log);
+      }
+    }
+    Collect(c, opt, w, fd, p, pool);
+  }
+}
+
 }  // namespace
 
 PoolResult RunWorkers(const CampaignConfig& c, const CampaignOptions& opt, Plan* p) {
-  const std::string exe = SelfExe();
+  const std::string exe = opt.run_here ? "" : opt.worker_exe.empty() ? SelfExe() : opt.worker_exe;
   const int fd = ::open(p->results.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
   if (fd < 0) throw InputError(p->results + ": cannot open for appending: " + std::strerror(errno));
   ClearInterrupt();
@@ -166,6 +188,10 @@ PoolResult RunWorkers(const CampaignConfig& c, const CampaignOptions& opt, Plan*
   std::size_t next = 0;
   PoolResult pool;
   const auto t0 = Clock::now();
+  if (opt.run_here) {
+    RunHere(c, opt, fd, p, &pool);
+    next = p->pending.size();
+  }
   while (true) {
     while (!InterruptRequested() && running.size() < static_cast<std::size_t>(opt.jobs) &&
            next < p->pending.size()) {

@@ -8,6 +8,7 @@ namespace pmvs {
   std::unique_ptr<LawParams> params();
 #include "control/law_list.inc"
 #undef PMVS_LAW
+std::unique_ptr<ServoLaw> MakeRuntimeLaw(const ServoConfig& config);  // runtime_laws.cc
 
 const char* LawStatusName(LawStatus s) {
   switch (s) {
@@ -19,6 +20,8 @@ const char* LawStatusName(LawStatus s) {
       return "singular";
     case LawStatus::kNonFinite:
       return "non_finite";
+    case LawStatus::kError:
+      return "error";
   }
   return "unknown";
 }
@@ -36,11 +39,12 @@ const std::vector<ServoLawInfo>& ServoLawRegistry() {
 }
 
 std::unique_ptr<ServoLaw> MakeServoLaw(const ServoConfig& config) {
-  std::string known;
   for (const ServoLawInfo& law : ServoLawRegistry()) {
     if (law.name == config.law) return law.make(config);
-    known += (known.empty() ? "" : ", ") + law.name;
   }
+  if (std::unique_ptr<ServoLaw> law = MakeRuntimeLaw(config)) return law;
+  std::string known;
+  for (const std::string& name : ServoLawNames()) known += (known.empty() ? "" : ", ") + name;
   throw InputError("servo.law: unknown law '" + config.law + "' (registered: " + known + ")");
 }
 

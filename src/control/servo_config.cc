@@ -13,12 +13,6 @@ namespace {
 
 const std::vector<std::string> kDof = {"vx", "vy", "vz", "wx", "wy", "wz"};
 
-std::vector<std::string> LawNames() {
-  std::vector<std::string> names;
-  for (const ServoLawInfo& law : ServoLawRegistry()) names.push_back(law.name);
-  return names;
-}
-
 }  // namespace
 
 void Fields(FieldVisitor& v, AdaptiveGainConfig& g) {
@@ -49,7 +43,7 @@ void Fields(FieldVisitor& v, StopConfig& c) {
 }
 
 void Fields(FieldVisitor& v, ServoConfig& s) {
-  v.OneOf("law", s.law, LawNames());
+  v.OneOf("law", s.law, ServoLawNames());  // runtime laws too (servo_law.h)
   v.NameList("features", s.features, FeatureNames());
   v.NameList("dof", s.dof, kDof);
   v.Double("gain", s.gain, Positive());

@@ -4,6 +4,7 @@
 // the chosen law's output as MuJoCo's mjcb_control (robot/control_callback.h).
 #pragma once
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -28,7 +29,9 @@ struct ServoFrame {
   std::optional<Plane> true_plane;
 };
 
-enum class LawStatus { kOk, kTargetLost, kSingular, kNonFinite };
+// kError: the law itself failed (a law written in Python raised, python/py_law.cc); the message
+// says why, and the run ends with status law_error.
+enum class LawStatus { kOk, kTargetLost, kSingular, kNonFinite, kError };
 const char* LawStatusName(LawStatus s);
 
 struct ServoCommand {
@@ -68,8 +71,21 @@ struct ServoLawInfo {
   std::string description;
 };
 
+// The laws of law_list.inc.
 const std::vector<ServoLawInfo>& ServoLawRegistry();
 // Throws InputError naming servo.law and the registered laws.
 std::unique_ptr<ServoLaw> MakeServoLaw(const ServoConfig& config);
+
+// Laws registered while the program runs (the Python module's pmvs.register_law, docs/python.md).
+// They have no parameter block; servo.law, a campaign's laws and MakeServoLaw see them as they
+// see the laws of law_list.inc. Registering a name again replaces that runtime law. Throws
+// InputError when the name is a law of law_list.inc or not a name (letters, digits, '_').
+using RuntimeLawFactory = std::function<std::unique_ptr<ServoLaw>(const ServoConfig&)>;
+void RegisterRuntimeLaw(const std::string& name, RuntimeLawFactory make);
+// Removes a runtime law; false when there was none of that name.
+bool UnregisterRuntimeLaw(const std::string& name);
+bool IsRuntimeLaw(const std::string& name);
+// Every law's name: law_list.inc's, then the runtime ones in the order they were registered.
+std::vector<std::string> ServoLawNames();
 
 }  // namespace pmvs

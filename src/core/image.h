@@ -10,6 +10,8 @@ namespace pmvs {
 using GrayImage = Eigen::Array<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 // 8-bit gray image.
 using Gray8Image = Eigen::Array<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+// 8-bit gray pixels owned by someone else (a numpy array: python/py_common.h), read in place.
+using Gray8View = Eigen::Map<const Gray8Image>;
 
 // Packed 8-bit RGB, row 0 at the top.
 struct RgbImage {

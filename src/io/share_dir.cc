@@ -15,10 +15,25 @@ namespace fs = std::filesystem;
 // The marker's name is also written by cmake/pmvs_install.cmake.
 constexpr const char* kBuildTreeMarker = "pmvs-share-dir";
 
+struct Anchor {
+  fs::path folder, to_prefix = "..";
+};
+
+Anchor& TheAnchor() {
+  static Anchor a;
+  return a;
+}
+
+// The executable's folder, or the folder SetShareDirAnchor named.
 fs::path ExeFolder() {
+  if (!TheAnchor().folder.empty()) return TheAnchor().folder;
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   return ec ? fs::path() : exe.parent_path();
+}
+
+fs::path InstalledShare(const fs::path& bin) {
+  return (bin / TheAnchor().to_prefix / "share" / "pmvs").lexically_normal();
 }
 
 bool IsDir(const fs::path& p) {
@@ -42,11 +57,15 @@ std::string Find() {
   if (bin.empty()) return "";
   const fs::path marked = FromMarker(bin);
   if (!marked.empty()) return IsDir(marked) ? marked.string() : "";
-  const fs::path installed = (bin / ".." / "share" / "pmvs").lexically_normal();
+  const fs::path installed = InstalledShare(bin);
   return IsDir(installed) ? installed.string() : "";
 }
 
 }  // namespace
+
+void SetShareDirAnchor(const std::string& folder, const std::string& to_prefix) {
+  TheAnchor() = {folder, to_prefix};
+}
 
 const std::string& ShareDir() {
   static const std::string dir = Find();
@@ -58,7 +77,7 @@ std::string ShareDirCandidates() {
   if (env != nullptr && *env != '\0') return std::string("$PMVS_SHARE_DIR=") + env;
   const fs::path bin = ExeFolder();
   return "$PMVS_SHARE_DIR, " + (bin / kBuildTreeMarker).string() + " or " +
-         (bin / ".." / "share" / "pmvs").lexically_normal().string();
+         InstalledShare(bin).string();
 }
 
 std::string ShareFile(const std::string& relative) {

@@ -17,6 +17,11 @@ namespace pmvs {
 // The share folder, or "" when none of the above exists. Found once per process.
 const std::string& ShareDir();
 
+// For a library loaded by a program that is not pmvs (the Python module, python/): its own folder
+// stands for the executable's in 2. and 3., and to_prefix is the path from that folder to the
+// install prefix ("..", for bin/). Call it before the first ShareDir().
+void SetShareDirAnchor(const std::string& folder, const std::string& to_prefix);
+
 // ShareDir()/relative, which must be a regular file; throws SetupError saying where pmvs looked.
 std::string ShareFile(const std::string& relative);
 

@@ -68,6 +68,7 @@ FailureCause ClassifyFailure(const StopVerdict& verdict, const std::vector<doubl
     case RunStatus::kBorder:
     case RunStatus::kPlaneCrossed: c.cause = "view"; return c;
     case RunStatus::kJointLimit: c.cause = "robot"; return c;
+    case RunStatus::kLawError: return c;  // the law's own failure, whatever the robot did
     default: break;
   }
   const std::string robot_evidence = RobotEvidence(robot);

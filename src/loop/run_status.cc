@@ -11,7 +11,7 @@ const std::vector<RunStatusInfo>& RunStatusTable() {
       {RunStatus::kStalled, "stalled"},         {RunStatus::kPlaneCrossed, "plane_crossed"},
       {RunStatus::kInterrupted, "interrupted"}, {RunStatus::kSingular, "singular"},
       {RunStatus::kNonFinite, "non_finite"},    {RunStatus::kJointLimit, "joint_limit"},
-      {RunStatus::kBorder, "border"},
+      {RunStatus::kBorder, "border"},           {RunStatus::kLawError, "law_error"},
   };
   return table;
 }

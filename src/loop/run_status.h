@@ -18,6 +18,7 @@ enum class RunStatus {
   kNonFinite,      // NaN or Inf in features, matrix or twist (never sent to the joints)
   kJointLimit,     // a joint reached a position limit and the law pushed it further
   kBorder,         // the target touched the image border and servo.border.policy is "stop"
+  kLawError,       // the law itself failed (a Python law raised: docs/python.md)
 };
 
 struct RunStatusInfo {

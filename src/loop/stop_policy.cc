@@ -66,6 +66,7 @@ std::optional<StopVerdict> StopPolicy::Check(const FrameFacts& f) {
     case LawStatus::kTargetLost: return stop(RunStatus::kTargetLost, "law", "");
     case LawStatus::kSingular: return stop(RunStatus::kSingular, "law", "");
     case LawStatus::kNonFinite: return stop(RunStatus::kNonFinite, "law", "");
+    case LawStatus::kError: return stop(RunStatus::kLawError, "law", "");
     case LawStatus::kOk: break;
   }
   if (!cmd.v.allFinite()) return stop(RunStatus::kNonFinite, "law", "non-finite camera twist");

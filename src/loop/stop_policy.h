@@ -3,7 +3,8 @@
 // summary.json and a campaign's results.csv say which rule ended a run. The rules, in the order
 // they are checked:
 //   signal          SIGINT/SIGTERM                                     -> interrupted
-//   law             the law's own status: target lost, singular, NaN   -> target_lost, ...
+//   law             the law's own status: target lost, singular, NaN, its own failure
+//                                                                      -> target_lost, ..., law_error
 //   border          target on the image border, border.policy stop     -> border
 //   plane           optical centre within min_plane_distance_m of the target plane -> plane_crossed
 //   tolerance       |e| < tolerance and the camera nearly still        -> converged

@@ -179,6 +179,10 @@ Moments ComputeMoments(const Gray8Image& image, const Intrinsics& k, const Momen
   return ComputeTiled<Gray8Image, std::int32_t>(image, k, opt);
 }
 
+Moments ComputeMoments(const Gray8View& image, const Intrinsics& k, const MomentOptions& opt) {
+  return ComputeTiled<Gray8View, std::int32_t>(image, k, opt);
+}
+
 Moments ComputeMoments(const GrayImage& image, const Intrinsics& k, const MomentOptions& opt) {
   return ComputeTiled<GrayImage, double>(image, k, opt);
 }

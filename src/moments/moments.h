@@ -42,6 +42,7 @@ class Moments {
 // Throws InputError for an empty image, a bad order or bad intrinsics, and for an ROI outside
 // the image. A zero image gives m00 = 0; callers that divide by m00 check it (features do).
 Moments ComputeMoments(const Gray8Image& image, const Intrinsics& k, const MomentOptions& opt);
+Moments ComputeMoments(const Gray8View& image, const Intrinsics& k, const MomentOptions& opt);
 Moments ComputeMoments(const GrayImage& image, const Intrinsics& k, const MomentOptions& opt);
 
 }  // namespace pmvs

@@ -1,0 +1,123 @@
+// pmvs.campaign: `pmvs campaign` from Python (docs/python.md). Campaigns of C++ laws run in worker
+// processes of the pmvs executable beside the module, as `pmvs campaign --jobs N` does. A law
+// registered from Python exists only in this process, so a campaign that names one runs its runs
+// here, one at a time (CampaignOptions::run_here), and jobs > 1 is refused with a ValueError.
+#include "campaign/campaign_config.h"
+#include "campaign/campaign_runner.h"
+#include "control/servo_law.h"
+#include "core/error.h"
+#include "loop/servo_run.h"
+#include "py_common.h"
+
+namespace pmvs::python {
+namespace {
+
+struct PyCampaignResult {
+  py::object summary, results;
+  std::string out, message;
+  std::vector<std::string> warnings;
+  int exit_code = 0;
+};
+
+// The first Python law a campaign's runs name (its laws, or a variant's servo.law), or "".
+std::string PythonLawOf(const campaign::CampaignConfig& c) {
+  for (const std::string& law : c.laws) {
+    if (IsRuntimeLaw(law)) return law;
+  }
+  for (const campaign::Variant& v : c.variants) {
+    for (const std::string& s : v.set) {
+      const std::string key = "servo.law=";
+      if (s.rfind(key, 0) == 0 && IsRuntimeLaw(s.substr(key.size()))) return s.substr(key.size());
+    }
+  }
+  return "";
+}
+
+// `pmvs run SCENARIO --out RUN_DIR --no-frames --quiet --set ...`, here.
+void RunHere(const std::string& scenario, const std::vector<std::string>& sets,
+             const std::string& run_dir) {
+  RunOptions opt;
+  opt.out_dir = run_dir;
+  opt.progress = false;
+  opt.write_frames = false;
+  RunServo(LoadScenario(scenario, sets), opt);
+}
+
+py::object ReadResults(const std::string& path) {
+  const py::object csv = py::module_::import("csv");
+  const py::object io = py::module_::import("io");
+  py::dict cols;
+  const py::object f = io.attr("open")(path, "r", py::arg("newline") = "");
+  for (const py::handle row : csv.attr("DictReader")(f)) {
+    for (const auto& [k, v] : py::reinterpret_borrow<py::dict>(row)) {
+      if (!cols.contains(k)) cols[k] = py::list();
+      cols[k].cast<py::list>().append(v);
+    }
+  }
+  f.attr("close")();
+  return cols;
+}
+
+PyCampaignResult Campaign(const py::object& path, const py::object& out, int jobs,
+                          const std::vector<std::string>& sets, bool progress, bool resume,
+                          bool plot) {
+  const py::object fspath = py::module_::import("os").attr("fspath");
+  const campaign::CampaignConfig c = campaign::LoadCampaign(fspath(path).cast<std::string>(), sets);
+  campaign::CampaignOptions opt;
+  opt.out_dir = fspath(out).cast<std::string>();
+  opt.jobs = jobs;
+  opt.resume = resume;
+  opt.plot = plot;
+  if (progress) opt.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+  const std::string law = PythonLawOf(c);
+  if (!law.empty()) {
+    if (jobs != 1) {
+      throw InputError("jobs=" + std::to_string(jobs) + ": law " + law +
+                       " is a Python law, which exists only in this process: a campaign with "
+                       "one runs its runs here, one at a time (jobs=1)");
+    }
+    opt.run_here = &RunHere;
+  } else {
+    opt.worker_exe = PmvsExecutable();
+    if (opt.worker_exe.empty()) {
+      throw SetupError("the pmvs executable was not found beside the module (" + ModuleFolder() +
+                       "); campaigns of C++ laws run it as their workers");
+    }
+  }
+  campaign::CampaignOutcome o;
+  {
+    const SignalGuard signals;
+    py::gil_scoped_release nogil;
+    o = campaign::RunCampaign(c, opt);
+  }
+  PyCampaignResult r;
+  r.out = opt.out_dir;
+  r.message = o.summary;
+  r.warnings = o.warnings;
+  r.exit_code = o.exit_code;
+  const py::object json = py::module_::import("json");
+  const py::object f = py::module_::import("io").attr("open")(r.out + "/summary.json");
+  r.summary = json.attr("load")(f);
+  f.attr("close")();
+  r.results = ReadResults(r.out + "/results.csv");
+  return r;
+}
+
+}  // namespace
+
+void BindCampaign(py::module_& m) {
+  py::class_<PyCampaignResult>(m, "CampaignResult", "A finished campaign")
+      .def_readonly("summary", &PyCampaignResult::summary, "summary.json as a dict")
+      .def_readonly("results", &PyCampaignResult::results, "results.csv as {column: [str]}")
+      .def_readonly("out", &PyCampaignResult::out)
+      .def_readonly("message", &PyCampaignResult::message, "the line `pmvs campaign` prints")
+      .def_readonly("warnings", &PyCampaignResult::warnings)
+      .def_readonly("exit_code", &PyCampaignResult::exit_code, "pmvs campaign's: 0 or 1");
+  m.def("campaign", &Campaign, py::arg("path"), py::arg("out"), py::arg("jobs") = 1,
+        py::arg("set") = std::vector<std::string>(), py::arg("progress") = false,
+        py::arg("resume") = false, py::arg("plot") = true,
+        "A campaign, as `pmvs campaign PATH --out OUT --jobs JOBS --set ...`; with a Python law "
+        "its runs go one at a time in this process (jobs must be 1).");
+}
+
+}  // namespace pmvs::python

@@ -1,0 +1,71 @@
+"""pmvs.run and pmvs.render: the loop and the renderer of `pmvs run` / `pmvs render`, in process."""
+import csv
+import json
+import math
+
+import numpy as np
+
+from conftest import ROOT, SMALL, cli
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    return {k: [r[k] for r in rows] for k in rows[0]}
+
+
+def test_log_matches_log_csv_and_summary_matches_summary_json(pmvs, tmp_path):
+    r = pmvs.run(None, out=tmp_path / "run", set=SMALL)
+    assert r.out == str(tmp_path / "run")
+    with open(tmp_path / "run" / "summary.json") as f:
+        assert r.summary == json.load(f)
+    want = read_csv(tmp_path / "run" / "log.csv")
+    assert list(r.log) == list(want)  # the same columns, in order
+    n = len(want["iteration"])
+    assert n == r.summary["iterations"] + 1  # the stopping frame is logged too
+    for col, texts in want.items():
+        got = r.log[col]
+        assert len(got) == n, col
+        if got.dtype.kind == "f":
+            for a, t in zip(got, texts):
+                b = float(t)
+                assert a == b or (math.isnan(a) and math.isnan(b)), (col, a, t)
+        else:
+            assert list(got) == texts, col
+    assert set(r.log["law_status"]) == {"ok"}
+    np.testing.assert_array_equal(r.log["iteration"], np.arange(n))
+
+
+def test_an_in_process_run_writes_the_log_of_pmvs_run(pmvs, tmp_path):
+    """The same scenario through `pmvs run` and through pmvs.run: the same log.csv, byte for byte
+    (the loop is deterministic: tests/gl/determinism_test.cc)."""
+    sets = SMALL + ["servo.max_iterations=40"]
+    cli("run", "scenarios/paper_b2_6dof.yaml", "--out", tmp_path / "cli", "--quiet", "--no-frames",
+        *[f"--set={s}" for s in sets], check=False)
+    r = pmvs.run(f"{ROOT}/scenarios/paper_b2_6dof.yaml", out=tmp_path / "py", set=sets)
+    a = (tmp_path / "cli" / "log.csv").read_bytes()
+    b = (tmp_path / "py" / "log.csv").read_bytes()
+    assert a == b
+    with open(tmp_path / "cli" / "summary.json") as f:
+        s = json.load(f)
+    for key in ("status", "iterations", "final_pose_error", "final_feature_error", "stop_rule"):
+        assert r.summary[key] == s[key], key
+
+
+def test_a_dict_scenario_runs(pmvs, tmp_path):
+    r = pmvs.run({"camera": {"width": 160, "height": 120}, "servo": {"max_iterations": 5}},
+                 out=tmp_path / "d")
+    assert r.summary["scenario"]["camera"]["width"] == 160
+    assert r.summary["iterations"] <= 5
+    assert r.summary["status"] in ("max_iterations", "converged", "settled")
+
+
+def test_render_is_the_image_pmvs_render_writes(pmvs, tmp_path):
+    import matplotlib.image as mpimg
+    for initial in (False, True):
+        args = ["render", "--out", tmp_path / "r.png", *(["--initial"] if initial else [])]
+        cli(*args, "--set=camera.width=160", "--set=camera.height=120")
+        want = np.round(mpimg.imread(tmp_path / "r.png")[:, :, :3] * 255).astype(np.uint8)
+        got = pmvs.render(None, initial=initial, set=["camera.width=160", "camera.height=120"])
+        assert got.dtype == np.uint8 and got.shape == (120, 160, 3)
+        np.testing.assert_array_equal(got, want)
