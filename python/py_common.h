@@ -2,6 +2,7 @@
 // Python objects, scenarios from a path or a dict, and where the module and its pmvs executable
 // are.
 #pragma once
+#include <pybind11/eigen.h>
 #include <pybind11/eval.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>

@@ -35,7 +35,7 @@ struct Frame {
 };
 
 py::object FrameImage(Frame& f) {
-  if (f.image.is_none()) {
+  if (!f.image) {
     if (!f.source) throw std::runtime_error("pmvs.Frame.image: read after step() returned");
     f.image = ToUnitArray(*f.source);
   }

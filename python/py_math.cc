@@ -73,7 +73,7 @@ py::tuple Features(const py::object& array, const Intrinsics& k, const py::objec
     area_star = Area(MomentsOf(ToImage(desired, "desired"), k, order), "desired");
   }
   const FeatureVector f = StackFeatures(names, MakeFeatureInput(m, plane, zstar, area_star));
-  return py::make_tuple(py::array(py::cast(Eigen::VectorXd(f.s))), py::cast(Eigen::MatrixXd(f.L)),
+  return py::make_tuple(py::cast(Eigen::VectorXd(f.s)), py::cast(Eigen::MatrixXd(f.L)),
                         py::cast(f.names));
 }
 

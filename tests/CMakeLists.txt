@@ -96,7 +96,13 @@ add_test(NAME install.consumer
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 add_test(NAME install.relocated_run
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/relocated_run_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-# Both write the build tree's install_manifest.txt: one at a time.
+if(TARGET pmvs_python)
+  add_test(NAME install.python_module
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/python_module_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(install.python_module PROPERTIES LABELS "install;gl;python" TIMEOUT 300
+    RESOURCE_LOCK pmvs_install)
+endif()
+# They write the build tree's install_manifest.txt: one at a time.
 set_tests_properties(install.consumer install.relocated_run PROPERTIES RESOURCE_LOCK pmvs_install)
 set_tests_properties(install.consumer PROPERTIES LABELS "install" TIMEOUT 300)
 set_tests_properties(install.relocated_run PROPERTIES LABELS "install;gl" TIMEOUT 300)

@@ -22,7 +22,9 @@ def test_log_matches_log_csv_and_summary_matches_summary_json(pmvs, tmp_path):
     want = read_csv(tmp_path / "run" / "log.csv")
     assert list(r.log) == list(want)  # the same columns, in order
     n = len(want["iteration"])
-    assert n == r.summary["iterations"] + 1  # the stopping frame is logged too
+    # a stopping frame is logged too; running out of iterations has none
+    stopped = r.summary["status"] != "max_iterations"
+    assert n == r.summary["iterations"] + stopped
     for col, texts in want.items():
         got = r.log[col]
         assert len(got) == n, col
@@ -37,15 +39,22 @@ def test_log_matches_log_csv_and_summary_matches_summary_json(pmvs, tmp_path):
 
 
 def test_an_in_process_run_writes_the_log_of_pmvs_run(pmvs, tmp_path):
-    """The same scenario through `pmvs run` and through pmvs.run: the same log.csv, byte for byte
-    (the loop is deterministic: tests/gl/determinism_test.cc)."""
+    """The same scenario through `pmvs run` and through pmvs.run: the same log.csv, every cell
+    the same text (the loop is deterministic: tests/gl/determinism_test.cc), except the last
+    digits of tracking_error: the binary's own code (-O1) and the module's round the twist
+    comparison differently (measured: 8e-13 relative at most)."""
     sets = SMALL + ["servo.max_iterations=40"]
     cli("run", "scenarios/paper_b2_6dof.yaml", "--out", tmp_path / "cli", "--quiet", "--no-frames",
         *[f"--set={s}" for s in sets], check=False)
     r = pmvs.run(f"{ROOT}/scenarios/paper_b2_6dof.yaml", out=tmp_path / "py", set=sets)
-    a = (tmp_path / "cli" / "log.csv").read_bytes()
-    b = (tmp_path / "py" / "log.csv").read_bytes()
-    assert a == b
+    a, b = read_csv(tmp_path / "cli" / "log.csv"), read_csv(tmp_path / "py" / "log.csv")
+    assert list(a) == list(b) and len(a["iteration"]) == len(b["iteration"]) == 40
+    for col in a:
+        if col == "tracking_error":
+            for x, y in zip(a[col], b[col]):
+                assert x == y or abs(float(x) - float(y)) <= 1e-9 * abs(float(x)), (x, y)
+        else:
+            assert a[col] == b[col], col
     with open(tmp_path / "cli" / "summary.json") as f:
         s = json.load(f)
     for key in ("status", "iterations", "final_pose_error", "final_feature_error", "stop_rule"):

@@ -131,6 +131,24 @@ TEST(StopPolicy, ViewAndRobotEvidenceComeFirst) {
     EXPECT_EQ(v->status, RunStatus::kTargetLost);
     EXPECT_EQ(v->rule, "law");
   }
+  {
+    // The law's own failure (a Python law raised): law_error, with the law's message, checked
+    // before the tolerance even when the error it reported is below it.
+    Feeder f;
+    f.cmd.status = LawStatus::kError;
+    f.cmd.message = "step raised ValueError: boom";
+    f.cmd.error_norm = 0;
+    f.cmd.tolerance = 1;
+    FrameFacts facts;
+    facts.cmd = &f.cmd;
+    const auto v = f.policy.Check(facts);
+    ASSERT_TRUE(v);
+    EXPECT_EQ(v->status, RunStatus::kLawError);
+    EXPECT_EQ(v->rule, "law");
+    EXPECT_EQ(v->message, "step raised ValueError: boom");
+    EXPECT_STREQ(RunStatusName(v->status), "law_error");
+    EXPECT_STREQ(LawStatusName(LawStatus::kError), "error");
+  }
 }
 
 RobotTrace Trace(int n, double tracking, double sigma, double scale, bool limit) {
@@ -165,6 +183,9 @@ TEST(FailureCause, EachVerdictGetsItsCause) {
   EXPECT_EQ(cause(RunStatus::kStalled, flat, Trace(200, 1e-3, 0.01, 1.0, false)), "robot");
   EXPECT_EQ(cause(RunStatus::kMaxIterations, falling, Trace(200, 1e-3, 0.5, 1.0, true)), "robot");
   EXPECT_EQ(cause(RunStatus::kInterrupted, flat, ok), "interrupted");
+  // The law failed: its cause, whatever the robot did.
+  EXPECT_EQ(cause(RunStatus::kLawError, flat, ok), "law");
+  EXPECT_EQ(cause(RunStatus::kLawError, flat, Trace(200, 0.5, 0.01, 0.3, true)), "law");
 }
 
 }  // namespace
