@@ -6,6 +6,7 @@
 // 6-vector twist, ends the run with status law_error and the exception's type and text as its
 // message; it never escapes into the loop.
 #include <memory>
+#include <set>
 
 #include "control/servo_law.h"
 #include "core/error.h"
@@ -147,20 +148,35 @@ class PythonLaw : public ServoLaw {
   std::string error_;  // set once the law failed: every later call reports it
 };
 
+// The names pmvs.register_law registered.
+std::set<std::string>& RegisteredFromPython() {
+  static std::set<std::string> names;
+  return names;
+}
+
 void RegisterLaw(const std::string& name, const py::object& cls) {
   const py::object base = py::module_::import("pmvs").attr("ServoLaw");
   if (!py::isinstance<py::type>(cls) || !PyObject_IsSubclass(cls.ptr(), base.ptr())) {
     throw InputError("register_law: " + name + ": the law must be a subclass of pmvs.ServoLaw, got " +
                      std::string(py::repr(cls)));
   }
-  // The factory holds the class: a reference taken and dropped with the GIL held.
+  // The factory holds the class: a reference taken and dropped with the GIL held, or left alone
+  // once the interpreter is gone (the list's own destructor runs at exit, after Python's end).
   auto holder = std::shared_ptr<py::object>(new py::object(cls), [](py::object* o) {
+    if (!Py_IsInitialized()) return;
     py::gil_scoped_acquire gil;
     delete o;
   });
   RegisterRuntimeLaw(name, [holder](const ServoConfig& c) -> std::unique_ptr<ServoLaw> {
     return std::make_unique<PythonLaw>(*holder, c);
   });
+  RegisteredFromPython().insert(name);
+}
+
+// At the interpreter's exit (Python's atexit, before it finalizes): the Python laws go.
+void UnregisterAll() {
+  for (const std::string& name : RegisteredFromPython()) UnregisterRuntimeLaw(name);
+  RegisteredFromPython().clear();
 }
 
 }  // namespace
@@ -200,6 +216,7 @@ void BindLaws(py::module_& m) {
   m.def("register_law", &RegisterLaw, py::arg("name"), py::arg("law"),
         "Makes servo.law: NAME run the pmvs.ServoLaw subclass LAW (one instance per run).");
   m.def("unregister_law", &UnregisterRuntimeLaw, py::arg("name"));
+  py::module_::import("atexit").attr("register")(py::cpp_function(&UnregisterAll));
   m.def("laws", &ServoLawNames, "Every law's name: the built-in ones, then the registered ones.");
 }
 

@@ -111,3 +111,14 @@ def test_register_law_checks(laws):
     assert "py_moments" in laws.laws() and "moments" in laws.laws()
     with pytest.raises(ValueError, match=r"servo\.law: must be one of .*py_moments"):
         laws.run(None, set=["servo.law=unknown_law"])
+
+
+def test_python_exits_with_a_law_still_registered(tmp_path):
+    """The runtime list outlives the interpreter: the module drops its laws at exit (atexit)."""
+    import subprocess
+    code = ("import pmvs\n"
+            "class L(pmvs.ServoLaw):\n"
+            "    pass\n"
+            "pmvs.register_law('left_registered', L)\n")
+    p = subprocess.run([sys.executable, "-c", code], timeout=60, capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
