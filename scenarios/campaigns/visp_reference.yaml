@@ -1,7 +1,8 @@
 # Fresh random poses of the kind the moments law failed from on the gantry (|dT| 100-300 mm,
 # |dR| 15-45 deg, the target never brought closer than Z*), for the comparison with ViSP's own
 # closed loop from the same poses (docs/stop_rules.md, "The ViSP reference"): pmvs's moments law
-# with full-turn alpha on the free camera at 25 Hz (ViSP's 40 ms sampling), then
+# with full-turn alpha on the free camera at 25 Hz (ViSP's 40 ms sampling), its twist saturated as
+# vpSimulatorCamera saturates it (0.2 m/s, 0.7 rad/s; docs/robot_models.md), then
 #   scripts/visp-reference runs/vr/results.csv runs/vr/visp.csv --rate 25
 name: visp_reference
 description: "moments law on the free camera from 100 fresh far poses, to compare with ViSP's closed loop"
@@ -12,6 +13,8 @@ set:
   - camera.height=240
   - camera.rate_hz=25
   - robot.model=free_camera
+  - robot.max_linear_speed=0.2
+  - robot.max_angular_speed=0.7
   - servo.alpha=full_turn
 sampler:
   kind: random

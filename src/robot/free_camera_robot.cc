@@ -1,7 +1,13 @@
 // robot.model: free_camera (models/free_camera.xml, docs/robot_models.md). The camera body is a
 // mocap body: each frame it moves by T <- T exp(v dt), the exact motion of a camera holding the
 // twist v for dt (core/pose.h ExpTwist), as ViSP's vpSimulatorCamera integrates it. No joints,
-// limits or dynamics: whatever happens in a run is the law's doing, not the robot's.
+// limits or dynamics: whatever happens in a run is the law's doing, not the robot's. Optionally
+// the twist is saturated as vpSimulatorCamera saturates it (robot.max_linear_speed,
+// max_angular_speed): the achieved twist is then the commanded one scaled down, and log.csv's
+// tracking_error shows by how much.
+#include <algorithm>
+#include <cmath>
+
 #include "core/error.h"
 #include "robot/camera_pose.h"
 #include "robot/robot_model.h"
@@ -11,8 +17,12 @@ namespace {
 
 class FreeCameraRobot : public RobotModel {
  public:
-  FreeCameraRobot(mjModel* m, mjData* d, int site_id, int mocap_id)
-      : RobotModel(m, d, site_id), mocap_id_(mocap_id) {}
+  FreeCameraRobot(mjModel* m, mjData* d, int site_id, int mocap_id, double max_linear,
+                  double max_angular)
+      : RobotModel(m, d, site_id),
+        mocap_id_(mocap_id),
+        max_linear_(max_linear),
+        max_angular_(max_angular) {}
 
   void Place(const Eigen::Isometry3d& world_T_camera) override {
     Set(world_T_camera);
@@ -21,9 +31,10 @@ class FreeCameraRobot : public RobotModel {
 
   FrameMotion Move(const Vector6d& v_c, double dt) override {
     const Eigen::Isometry3d T0 = CameraPose();
-    Set(T0 * ExpTwist(v_c, dt));
+    const Vector6d v = Saturated(v_c);
+    Set(T0 * ExpTwist(v, dt));
     d_->time += dt;
-    speed_ = v_c.norm();
+    speed_ = v.norm();
     return Measure(T0, v_c, dt);
   }
 
@@ -42,7 +53,18 @@ class FreeCameraRobot : public RobotModel {
     mj_forward(m_, d_);
   }
 
+  // vpRobot::saturateVelocities: one scale for the whole twist, from its worst component.
+  Vector6d Saturated(const Vector6d& v) const {
+    double ratio = 1;
+    for (int i = 0; i < 6; ++i) {
+      const double limit = i < 3 ? max_linear_ : max_angular_;
+      if (limit > 0) ratio = std::max(ratio, std::abs(v(i)) / limit);
+    }
+    return v / ratio;
+  }
+
   int mocap_id_;
+  double max_linear_, max_angular_;
   double speed_ = 0;
 };
 
@@ -60,7 +82,8 @@ std::unique_ptr<RobotModel> MakeFreeCameraRobot(mjModel* m, mjData* d, int site_
     throw InputError("perturbations.robot.joint_velocity_saturation: robot.model free_camera has "
                      "no joints to saturate");
   }
-  return std::make_unique<FreeCameraRobot>(m, d, site_id, mocap);
+  return std::make_unique<FreeCameraRobot>(m, d, site_id, mocap, scenario.robot.max_linear_speed,
+                                           scenario.robot.max_angular_speed);
 }
 
 }  // namespace pmvs

@@ -65,6 +65,11 @@ std::unique_ptr<RobotModel> MakeGantryRobot(mjModel* m, mjData* d, int site_id,
     throw InputError("robot.model gantry: the scene's robot has " + std::to_string(m->nq) +
                      " joint coordinates, the gantry needs 6");
   }
+  if (scenario.robot.max_linear_speed > 0 || scenario.robot.max_angular_speed > 0) {
+    throw InputError("robot.max_linear_speed, robot.max_angular_speed: robot.model gantry has no "
+                     "twist saturation (its joints have robot.joint_velocity_limit); use "
+                     "free_camera");
+  }
   return std::make_unique<GantryRobot>(m, d, site_id, scenario);
 }
 

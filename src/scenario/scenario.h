@@ -55,6 +55,12 @@ struct RobotConfig {
   std::string model = "gantry";
   Vector6d joint_velocity_limit = (Vector6d() << 0.5, 0.5, 0.5, 1, 1, 1).finished();
   double damping = 1e-3;  // damped least squares on the Jacobian
+  // free_camera: the commanded twist is scaled down, all components alike, so that no
+  // translation component exceeds max_linear_speed (m/s) and no rotation component
+  // max_angular_speed (rad/s), as ViSP's vpRobot::saturateVelocities does for vpSimulatorCamera
+  // (its defaults 0.2 and 0.7; docs/robot_models.md). 0 = no limit.
+  double max_linear_speed = 0;
+  double max_angular_speed = 0;
 };
 
 struct OutputConfig {

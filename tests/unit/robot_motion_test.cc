@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/error.h"
 #include "core/pose.h"
 #include "loop/servo_world.h"
 #include "robot/robot_model.h"
@@ -59,6 +60,28 @@ TEST(RobotMotion, FreeCameraMovesByTheExponentialMapOfTheHeldTwist) {
   EXPECT_LT(worst, 1e-9);
   EXPECT_NEAR(r.scene.data->time, 1.0, 1e-12);
   EXPECT_TRUE(r.robot->JointPositions().array().isNaN().all());
+}
+
+// robot.max_linear_speed / max_angular_speed: the whole twist is divided by its worst ratio
+// |v_i| / limit, as vpRobot::saturateVelocities does, so the camera moves by the exponential map
+// of the scaled twist and the tracking error is 1 - 1/ratio. Twists within the limits are held
+// as they are; the gantry refuses the keys.
+TEST(RobotMotion, FreeCameraSaturatesTheTwistAsViSPsSimulatorDoes) {
+  Rig r = MakeRig("free_camera", {"robot.max_linear_speed=0.2", "robot.max_angular_speed=0.7"});
+  const Vector6d v = (Vector6d() << 0.1, -1.0, 0.3, 0.35, 0.7, -1.4).finished();  // ratio 5
+  const double dt = 1.0 / 25;
+  const Eigen::Isometry3d T0 = r.robot->CameraPose();
+  const FrameMotion f = r.robot->Move(v, dt);
+  const Eigen::Isometry3d expected = T0 * ExpTwist(v / 5, dt);
+  const Eigen::Isometry3d T = r.robot->CameraPose();
+  EXPECT_LT((T.translation() - expected.translation()).norm(), 1e-12);
+  EXPECT_LT(ThetaU(T.linear().transpose() * expected.linear()).norm(), 1e-12);
+  EXPECT_NEAR(f.tracking_error, 0.8, 1e-9);
+  const Eigen::Isometry3d T1 = r.robot->CameraPose();
+  EXPECT_LT(r.robot->Move(SomeTwist(), dt).tracking_error, 1e-9);  // within the limits
+  EXPECT_LT((r.robot->CameraPose().translation() -
+             (T1 * ExpTwist(SomeTwist(), dt)).translation()).norm(), 1e-12);
+  EXPECT_THROW(MakeRig("gantry", {"robot.max_linear_speed=0.2"}), InputError);
 }
 
 // 30 frames of one twist from rest. Median over frames 1..29 (frame 0 accelerates from rest).
