@@ -1,6 +1,6 @@
 # Convergence domain of the servo laws: the paper's 6-DOF set-up (natural texture) started from
-# 100 random poses in each of 5 shells of growing |dT| and |dR|, for every law, on the gantry and
-# on the free-flying camera (which separates the law from the robot). 5 x 100 x 4 x 2 = 4000 runs
+# 50 random poses in each of 5 shells of growing |dT| and |dR|, for every law, on the gantry and
+# on the free-flying camera (which separates the law from the robot). 5 x 50 x 4 x 2 = 2000 runs (the first campaign: 5 x 100 x 4, gantry only)
 # at 320x240 (drop the two camera keys for 640x480). Each law at its reference tuning: the moment
 # laws with full-turn alpha (ViSP's rule, docs/alpha_full_turn.md) and lambda = 0.5; pure
 # luminance at ViSP's example gain, lambda = 30, with its mu schedule (0.01, then 1e-4 after 90
@@ -20,7 +20,7 @@ set:
 sampler:
   kind: random
   shells: 5
-  per_shell: 100
+  per_shell: 50
   seed: 2013
   translation_m: [0.0, 0.25]
   rotation_deg: [0.0, 40.0]

@@ -2,7 +2,7 @@
 # |dR| 15-45 deg, the target never brought closer than Z*), for the comparison with ViSP's own
 # closed loop from the same poses (docs/stop_rules.md, "The ViSP reference"): pmvs's moments law
 # with full-turn alpha on the free camera at 25 Hz (ViSP's 40 ms sampling), its twist saturated as
-# vpSimulatorCamera saturates it (0.2 m/s, 0.7 rad/s; docs/robot_models.md), then
+# vpSimulatorCamera saturates it (1 m/s, 90 deg/s; docs/robot_models.md), then
 #   scripts/visp-reference runs/vr/results.csv runs/vr/visp.csv --rate 25
 name: visp_reference
 description: "moments law on the free camera from 100 fresh far poses, to compare with ViSP's closed loop"
@@ -13,8 +13,8 @@ set:
   - camera.height=240
   - camera.rate_hz=25
   - robot.model=free_camera
-  - robot.max_linear_speed=0.2
-  - robot.max_angular_speed=0.7
+  - robot.max_linear_speed=1
+  - robot.max_angular_speed=1.5707963
   - servo.alpha=full_turn
 sampler:
   kind: random

@@ -31,8 +31,11 @@ std::string RobotEvidence(const RobotTrace& r) {
     saturated += r.velocity_scale[i] < 0.999;
   }
   const std::vector<double> s = Finite(r.sigma_min, from);
-  const double tracking = FiniteMedian(std::vector<double>(r.tracking_error.begin() + from,
-                                                           r.tracking_error.end()));
+  std::vector<double> judged;
+  for (size_t i = from; i < n; ++i)
+    if (i >= r.commanded_speed.size() || r.commanded_speed[i] >= kJudgedSpeed)
+      judged.push_back(r.tracking_error[i]);
+  const double tracking = FiniteMedian(judged);
   if (limit > 0) return std::to_string(limit) + " of the last frames held at a joint limit";
   if (!s.empty() && *std::min_element(s.begin(), s.end()) < kWristSingular)
     return Fmt("wrist singularity (Jacobian sigma_min %.3g)", *std::min_element(s.begin(), s.end()));

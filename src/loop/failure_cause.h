@@ -20,6 +20,7 @@ namespace pmvs {
 // Per-frame robot facts of a run (one entry per frame the robot moved).
 struct RobotTrace {
   std::vector<double> tracking_error;  // NaN where the command was too small to judge
+  std::vector<double> commanded_speed;  // |v| of the frame's commanded twist (m/s, rad/s)
   std::vector<double> sigma_min;       // NaN for models without joints
   std::vector<double> velocity_scale;
   std::vector<bool> joint_limit;
@@ -33,8 +34,11 @@ struct FailureCause {
 
 // Frames at the end of a run that the robot and trend tests look at.
 constexpr int kCauseWindow = 30;
-// The robot "tracks" when the median relative twist error over the window is below this.
+// The robot "tracks" when the median relative twist error over the window is below this. Only
+// frames that command at least kJudgedSpeed count: a camera at rest, jittering at the image's
+// noise floor, has large relative errors that say nothing about the robot.
 constexpr double kTrackingLost = 0.1;
+constexpr double kJudgedSpeed = 1e-3;
 // "Still converging": |e| fell by more than this fraction over the last kTrendWindow frames.
 constexpr int kTrendWindow = 100;
 constexpr double kStillConverging = 0.02;

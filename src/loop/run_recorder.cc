@@ -74,6 +74,7 @@ void RunRecorder::Row(const FrameRecord& rec, const FrameMotion* motion) {
   log_->Write(rec);
   if (!motion) return;
   trace_.tracking_error.push_back(motion->tracking_error);
+  trace_.commanded_speed.push_back(rec.cmd ? rec.cmd->v.norm() : 0.0);
   trace_.sigma_min.push_back(motion->sigma_min);
   trace_.velocity_scale.push_back(motion->velocity_scale);
   trace_.joint_limit.push_back(motion->joint_limit);

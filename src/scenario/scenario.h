@@ -58,7 +58,7 @@ struct RobotConfig {
   // free_camera: the commanded twist is scaled down, all components alike, so that no
   // translation component exceeds max_linear_speed (m/s) and no rotation component
   // max_angular_speed (rad/s), as ViSP's vpRobot::saturateVelocities does for vpSimulatorCamera
-  // (its defaults 0.2 and 0.7; docs/robot_models.md). 0 = no limit.
+  // (vpSimulatorCamera sets 1 m/s and 90 deg/s; docs/robot_models.md). 0 = no limit.
   double max_linear_speed = 0;
   double max_angular_speed = 0;
 };

@@ -2,7 +2,7 @@
 // ViSP reference"). ViSP: vpImageSimulator + vpMomentCommon / vpFeatureMomentCommon + vpServo (L
 // at the desired pose) + vpSimulatorCamera (tests/reference/visp_closed_loop.h). pmvs: the
 // moments law with full-turn alpha (ViSP's alpha rule) on the free-flying camera, its twist
-// saturated as vpSimulatorCamera saturates it (0.2 m/s, 0.7 rad/s), rendered by MuJoCo. The scene is the convergence-domain campaign's: 320x240, fovy 45 deg, natural.png
+// saturated as vpSimulatorCamera saturates it (1 m/s, 90 deg/s), rendered by MuJoCo. The scene is the convergence-domain campaign's: 320x240, fovy 45 deg, natural.png
 // 0.4 m wide, Z* = 0.8 m, rz* = 10 deg, lambda = 0.5, 25 Hz (ViSP's 40 ms sampling). The poses
 // are six of the moments law's failures on the gantry in the first campaign
 // (docs/convergence_domain/before/results.csv), one per failure class there, and one easy pose. Both must succeed (< 1 mm, < 0.1 deg), and
@@ -66,8 +66,8 @@ TEST_P(VispReference, PmvsFreeCameraMatchesViSPsVerdictAndSpeed) {
   };
   const Scenario s = LoadDefaultScenario(
       {"texture=textures/natural.png", "camera.width=320", "camera.height=240",
-       "camera.rate_hz=25", "robot.model=free_camera", "robot.max_linear_speed=0.2",
-       "robot.max_angular_speed=0.7", "servo.alpha=full_turn",
+       "camera.rate_hz=25", "robot.model=free_camera", "robot.max_linear_speed=1",
+       "robot.max_angular_speed=1.5707963", "servo.alpha=full_turn",
        "initial.translation_m=" + vec(p.dT), "initial.rotation_deg=" + vec(p.dR)});
   const test::RunOutcome r = test::RunQuiet(s, "visp_ref");
   const int pmvs_1e3 = FirstBelow(r.dir + "/log.csv", 1e-3);

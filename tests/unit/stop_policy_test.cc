@@ -151,10 +151,12 @@ TEST(StopPolicy, ViewAndRobotEvidenceComeFirst) {
   }
 }
 
-RobotTrace Trace(int n, double tracking, double sigma, double scale, bool limit) {
+RobotTrace Trace(int n, double tracking, double sigma, double scale, bool limit,
+                 double speed = 0.05) {
   RobotTrace t;
   for (int i = 0; i < n; ++i) {
     t.tracking_error.push_back(tracking);
+    t.commanded_speed.push_back(speed);
     t.sigma_min.push_back(sigma);
     t.velocity_scale.push_back(scale);
     t.joint_limit.push_back(limit);
@@ -186,6 +188,9 @@ TEST(FailureCause, EachVerdictGetsItsCause) {
   // The law failed: its cause, whatever the robot did.
   EXPECT_EQ(cause(RunStatus::kLawError, flat, ok), "law");
   EXPECT_EQ(cause(RunStatus::kLawError, flat, Trace(200, 0.5, 0.01, 0.3, true)), "law");
+  // A camera at rest (commands below kJudgedSpeed) with large relative tracking errors: the
+  // errors of a jittering command say nothing about the robot, so the law keeps the blame.
+  EXPECT_EQ(cause(RunStatus::kStalled, flat, Trace(200, 0.9, 0.5, 1.0, false, 1e-4)), "law");
 }
 
 }  // namespace
