@@ -131,8 +131,8 @@ TEST(Registries, CommandsAreDocumentedAndParse) {
 TEST(Registries, RunStatusesAreDocumented) {
   ASSERT_GE(RunStatusTable().size(), 9u);
   for (const RunStatusInfo& s : RunStatusTable()) {
-    EXPECT_FALSE(test::TableRow(kReadme, s.name).empty())
-        << s.name << " is not in the README's status table";
+    EXPECT_FALSE(test::TableRow(test::SourcePath("docs/reliability.md"), s.name).empty())
+        << s.name << " is not in docs/reliability.md's status table";
     EXPECT_STREQ(RunStatusName(s.status), s.name);
   }
 }
