@@ -1,7 +1,9 @@
 // Every scenario and campaign shipped under scenarios/ loads: the strict parser accepts it (no
 // unknown key, type or range error), and for a campaign every law x variant scenario of its first
-// pose loads with its overrides, as `pmvs campaign` checks before its first run. A key renamed in
+// pose loads with its overrides, as `pmvs campaign` checks before its first run (a campaign on an
+// optional photograph not yet fetched must fail with that texture's "file not found"). A key renamed in
 // the parser without its files, or a file edited by hand into an error, fails here.
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -41,6 +43,9 @@ TEST(ShippedScenarios, EveryScenarioLoads) {
   }
 }
 
+// The real photographs scripts/fetch-textures copies from Debian packages (not in the repository).
+const std::vector<const char*> kOptionalTextures = {"textures/klimt.png", "textures/graf1.png"};
+
 TEST(ShippedScenarios, EveryCampaignAndItsRunsLoad) {
   const std::vector<fs::path> files = ShippedYaml(true);
   EXPECT_GE(files.size(), 4u);
@@ -57,7 +62,15 @@ TEST(ShippedScenarios, EveryCampaignAndItsRunsLoad) {
       }
       EXPECT_EQ(checked, static_cast<int>(c.laws.size() * c.variants.size())) << p;
     } catch (const std::exception& e) {
-      ADD_FAILURE() << p << ": " << e.what();
+      // A campaign on one of the optional photographs (scripts/fetch-textures) loads only once it
+      // is fetched; before, it must fail with the clear "file not found" naming that texture.
+      const std::string what = e.what();
+      const bool optional_missing =
+          std::any_of(kOptionalTextures.begin(), kOptionalTextures.end(), [&](const char* t) {
+            return what.find(std::string(t) + ": texture: file not found") != std::string::npos &&
+                   !fs::exists(test::SourcePath(t));
+          });
+      if (!optional_missing) ADD_FAILURE() << p << ": " << what;
     }
   }
   fs::current_path(cwd);
