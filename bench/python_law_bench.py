@@ -2,7 +2,7 @@
 """Per-frame overhead of a servo law written in Python over the same law in C++ (docs/python.md):
 the paper's moments law (src/control/moments_law.cc) against examples/python/moments_law.py, on
 the default scenario at 640x480, REPS runs each of FRAMES frames, alternating. A run's
-summary.json timing.control_ms is the median time of the law's step over its frames (the call
+summary.json timing.features_ms is the median time of the law's step over its frames (the call
 through the ServoLaw seam: for the Python law, taking the GIL, the float32 image, pmvs.features,
 numpy, the Command); the overhead is the difference of the medians over the runs.
 
@@ -48,7 +48,7 @@ def main():
             for law in laws:
                 r = pmvs.run(None, out=os.path.join(d, f"{law}_{rep}"),
                              set=base + [f"servo.law={law}"])
-                t[law].append(r.summary["timing"]["control_ms"])
+                t[law].append(r.summary["timing"]["features_ms"])
                 it[law].append(r.summary["timing"]["iteration_ms"])
     med = {law: statistics.median(v) for law, v in t.items()}
     print(f"{a.size}, {a.reps} runs x {a.frames} frames each (median of the runs' medians):")

@@ -19,6 +19,8 @@ std::string Shape(const py::buffer_info& b) {
   return s + (b.shape.size() == 1 ? ",)" : ")");
 }
 
+using GrayView = Eigen::Map<const GrayImage>;
+
 // An H x W x 3 uint8 colour image to 0..255 luma (core/image.h RgbToGray, BT.601).
 GrayImage FromRgb(const py::array& a) {
   const auto c = py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>::ensure(a);
@@ -28,15 +30,6 @@ GrayImage FromRgb(const py::array& a) {
   rgb.data.resize(c.size());
   std::copy(c.data(), c.data() + c.size(), rgb.data.data());
   return RgbToGray(rgb);
-}
-
-template <typename T>
-GrayImage FromFloat(const py::array& a) {
-  const auto c = py::array_t<T, py::array::c_style | py::array::forcecast>::ensure(a);
-  GrayImage g(c.shape(0), c.shape(1));
-  const T* p = c.data();
-  for (Eigen::Index i = 0; i < g.size(); ++i) g.data()[i] = static_cast<float>(p[i] * 255.0);
-  return g;
 }
 
 }  // namespace
@@ -57,19 +50,25 @@ ImageArg ToImage(const py::handle& obj, const std::string& what) {
   }
   if (a.shape(0) == 0 || a.shape(1) == 0) throw InputError(what + ": the image is empty");
   ImageArg out;
+  out.rows = a.shape(0);
+  out.cols = a.shape(1);
   if (rgb) {
     out.gray = FromRgb(a);
+    out.scale = 1.0 / 255;
   } else if (u8) {
     const auto c = py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>::ensure(a);
     out.is8 = true;
+    out.scale = 1.0 / 255;
     out.keep = c;  // `a` itself when it is C-contiguous: no copy
     out.data8 = c.data();
-    out.rows8 = c.shape(0);
-    out.cols8 = c.shape(1);
   } else if (dt.is(py::dtype::of<float>())) {
-    out.gray = FromFloat<float>(a);
+    const auto c = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(a);
+    out.gray = GrayView(c.data(), out.rows, out.cols);
   } else if (dt.is(py::dtype::of<double>())) {
-    out.gray = FromFloat<double>(a);
+    const auto c = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
+    out.gray = Eigen::Map<const Eigen::Array<double, Eigen::Dynamic, Eigen::Dynamic,
+                                              Eigen::RowMajor>>(c.data(), out.rows, out.cols)
+                    .cast<float>();
   } else {
     throw InputError(what + ": dtype " + dt.attr("name").cast<std::string>() +
                      " is not one of uint8, float32, float64");
@@ -78,7 +77,8 @@ ImageArg ToImage(const py::handle& obj, const std::string& what) {
 }
 
 GrayImage GrayOf(const ImageArg& image) {
-  return image.is8 ? GrayImage(image.view8().cast<float>()) : image.gray;
+  if (image.is8) return image.view8().cast<float>();
+  return image.gray * static_cast<float>(255 * image.scale);
 }
 
 py::array_t<float> ToUnitArray(const GrayImage& image) {

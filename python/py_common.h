@@ -22,21 +22,21 @@ namespace py = pybind11;
 
 // An image argument: a 2-D numpy array, uint8 (intensities I/255) or float32 / float64 in [0, 1]
 // (I as given), or an H x W x 3 uint8 colour image, made gray with BT.601 as `pmvs moments` does.
-// A C-contiguous uint8 array is read in place (Gray8View, no copy); everything else is copied to
-// gray floats on the 0..255 scale that the renderer and the laws use.
+// A C-contiguous uint8 array is read in place (Gray8View: no copy); the others are copied to
+// floats, as they are (one plain copy for float32). `scale` maps the values to I (1/255 for 8-bit
+// values, 1 for [0, 1]).
 struct ImageArg {
   bool is8 = false;
-  const std::uint8_t* data8 = nullptr;  // when is8: the array's pixels, rows x cols
-  Eigen::Index rows8 = 0, cols8 = 0;
-  GrayImage gray;   // otherwise, 0..255
+  const std::uint8_t* data8 = nullptr;  // when is8: the pixels, rows x cols
+  Eigen::Index rows = 0, cols = 0;
+  double scale = 1;
+  GrayImage gray;   // otherwise: the pixels
   py::object keep;  // the array data8 points into
-  Gray8View view8() const { return Gray8View(data8, rows8, cols8); }
-  Eigen::Index rows() const { return is8 ? rows8 : gray.rows(); }
-  Eigen::Index cols() const { return is8 ? cols8 : gray.cols(); }
+  Gray8View view8() const { return Gray8View(data8, rows, cols); }
 };
 // Throws InputError naming `what` for another dtype or shape, or an empty image.
 ImageArg ToImage(const py::handle& array, const std::string& what);
-// The image on the 0..255 scale as floats (a copy for 8-bit input).
+// The image on the 0..255 scale as floats (a copy).
 GrayImage GrayOf(const ImageArg& image);
 
 // A 0..255 gray image as float32 in [0, 1], H x W.

@@ -12,8 +12,9 @@ namespace pmvs::python {
 namespace {
 
 Moments MomentsOf(const ImageArg& image, const Intrinsics& k, int order) {
-  MomentOptions opt;  // I / 255 and dA = 1 / (fx fy), as `pmvs moments`
+  MomentOptions opt;  // I in [0, 1] and dA = 1 / (fx fy), as `pmvs moments`
   opt.order = order;
+  opt.intensity_scale = image.scale;
   return image.is8 ? ComputeMoments(image.view8(), k, opt) : ComputeMoments(image.gray, k, opt);
 }
 
