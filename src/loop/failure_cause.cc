@@ -26,15 +26,13 @@ std::string RobotEvidence(const RobotTrace& r) {
   const size_t n = r.tracking_error.size();
   const size_t from = n > kCauseWindow ? n - kCauseWindow : 0;
   int limit = 0, saturated = 0;
+  std::vector<double> judged;  // tracking errors of the frames that commanded a real motion
   for (size_t i = from; i < n; ++i) {
     limit += r.joint_limit[i];
     saturated += r.velocity_scale[i] < 0.999;
+    if (r.commanded_speed[i] >= kJudgedSpeed) judged.push_back(r.tracking_error[i]);
   }
   const std::vector<double> s = Finite(r.sigma_min, from);
-  std::vector<double> judged;
-  for (size_t i = from; i < n; ++i)
-    if (i >= r.commanded_speed.size() || r.commanded_speed[i] >= kJudgedSpeed)
-      judged.push_back(r.tracking_error[i]);
   const double tracking = FiniteMedian(judged);
   if (limit > 0) return std::to_string(limit) + " of the last frames held at a joint limit";
   if (!s.empty() && *std::min_element(s.begin(), s.end()) < kWristSingular)

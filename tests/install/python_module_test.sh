@@ -6,11 +6,7 @@
 #   tests/install/python_module_test.sh SOURCE_DIR BUILD_DIR
 set -euo pipefail
 src=$(cd "$1" && pwd) build=$(cd "$2" && pwd)
-tmp=$(mktemp -d /tmp/pmvs_python_install_test.XXXXXX)
-trap 'rm -rf "$tmp"' EXIT
-cmake --install "$build" --prefix "$tmp/first" >"$tmp/install.log"
-mv "$tmp/first" "$tmp/moved"
-prefix=$tmp/moved
+. "$(dirname "${BASH_SOURCE[0]}")/moved_prefix.sh" python_install_test
 site=$prefix/lib/python3/dist-packages
 ls "$site"/pmvs.*.so >/dev/null
 [ ! -e "$site/pmvs-share-dir" ] || { echo "the build tree's marker was installed" >&2; exit 1; }

@@ -8,11 +8,7 @@
 #   tests/install/relocated_run_test.sh SOURCE_DIR BUILD_DIR
 set -euo pipefail
 src=$(cd "$1" && pwd) build=$(cd "$2" && pwd)
-tmp=$(mktemp -d /tmp/pmvs_relocated_test.XXXXXX)
-trap 'rm -rf "$tmp"' EXIT
-cmake --install "$build" --prefix "$tmp/first" >"$tmp/install.log"
-mv "$tmp/first" "$tmp/moved"
-prefix=$tmp/moved
+. "$(dirname "${BASH_SOURCE[0]}")/moved_prefix.sh" relocated_test
 [ ! -e "$prefix/bin/pmvs-share-dir" ] || { echo "the build tree's marker was installed" >&2; exit 1; }
 if grep -rlF -e "$src" -e "$build" "$prefix/bin" "$prefix/share"; then
   echo "install.relocated_run: the installed files above name the source or build tree" >&2

@@ -32,6 +32,12 @@ struct Feeder {
     ++frames;
     return policy.Check(f);
   }
+  // One frame judged on the law's command alone (the status and message set in cmd).
+  std::optional<StopVerdict> CommandOnly() {
+    FrameFacts f;
+    f.cmd = &cmd;
+    return policy.Check(f);
+  }
   ServoConfig config;
   StopPolicy policy;
   ServoCommand cmd;
@@ -124,9 +130,7 @@ TEST(StopPolicy, ViewAndRobotEvidenceComeFirst) {
   {
     Feeder f;
     f.cmd.status = LawStatus::kTargetLost;
-    FrameFacts facts;
-    facts.cmd = &f.cmd;
-    const auto v = f.policy.Check(facts);
+    const auto v = f.CommandOnly();
     ASSERT_TRUE(v);
     EXPECT_EQ(v->status, RunStatus::kTargetLost);
     EXPECT_EQ(v->rule, "law");
@@ -139,9 +143,7 @@ TEST(StopPolicy, ViewAndRobotEvidenceComeFirst) {
     f.cmd.message = "step raised ValueError: boom";
     f.cmd.error_norm = 0;
     f.cmd.tolerance = 1;
-    FrameFacts facts;
-    facts.cmd = &f.cmd;
-    const auto v = f.policy.Check(facts);
+    const auto v = f.CommandOnly();
     ASSERT_TRUE(v);
     EXPECT_EQ(v->status, RunStatus::kLawError);
     EXPECT_EQ(v->rule, "law");
