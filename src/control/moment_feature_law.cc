@@ -23,8 +23,18 @@ double TargetPercentile90(const GrayImage& I) {
   return *nth;
 }
 
+namespace {
+
+// A branch change of full-turn alpha moves |e_alpha| by |pi - 2 |e_alpha||. Near |e_alpha| =
+// pi/2 that is small and errors stay comparable; beyond this it is a jump.
+constexpr double kAlphaJump = M_PI / 4;
+
+}  // namespace
+
 MomentFeatureLaw::MomentFeatureLaw(const ServoConfig& c) : config_(c), mask_(DofMask(c.dof)) {
   for (const std::string& f : c.features) FindFeature(f);  // unknown names fail early
+  const auto alpha = std::find(c.features.begin(), c.features.end(), "alpha");
+  if (alpha != c.features.end()) alpha_index_ = static_cast<int>(alpha - c.features.begin());
   if (c.alpha != "half_turn" && c.alpha != "full_turn") {
     throw InputError("servo.alpha: '" + c.alpha + "' is not one of half_turn, full_turn");
   }
@@ -87,10 +97,20 @@ ServoCommand MomentFeatureLaw::Step(const ServoFrame& f) {
   }
   const bool need_current = config_.interaction != "desired";
   const Plane plane = need_current && f.true_plane ? *f.true_plane : Plane{0, 0, 1 / zstar_};
-  const FeatureVector s = StackFeatures(config_.features, Input(m, plane));
+  const FeatureInput in = Input(m, plane);
+  const FeatureVector s = StackFeatures(config_.features, in);
   out.s = s.s;
   out.e = FeatureError(s, s_star_);
   out.error_norm = out.e.norm();
+  // Full-turn alpha changed branch and |e| jumped with it (ServoCommand::error_jump).
+  if (alpha_index_ >= 0 && alpha_index_ < out.e.size() && in.full_turn()) {
+    const int branch = AlphaOtherBranch(in) ? 1 : 0;
+    const double a = std::abs(out.e(alpha_index_));
+    out.error_jump = last_branch_ >= 0 && branch != last_branch_ &&
+                     std::abs(a - last_alpha_error_) > kAlphaJump;
+    last_branch_ = branch;
+    last_alpha_error_ = a;
+  }
   Eigen::MatrixXd L = s_star_.L;
   if (config_.interaction == "current") L = s.L;
   if (config_.interaction == "mean") L = 0.5 * (s.L + s_star_.L);

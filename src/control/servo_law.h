@@ -44,6 +44,10 @@ struct ServoCommand {
   double condition = 0;          // condition number of the interaction matrix used
   double m00 = 0;                // photometric area of the current image (0 when unused)
   std::string phase;             // e.g. "moments" or "luminance" for the hybrid law
+  // |e| jumped at this frame because a feature changed branch (full-turn alpha took the other
+  // branch): errors before and after are not comparable, so the settle and no-progress windows
+  // restart here (docs/stop_rules.md).
+  bool error_jump = false;
 };
 
 class ServoLaw {

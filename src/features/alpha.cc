@@ -8,7 +8,9 @@
 // alpha - alpha_ref; a pi turn flips the sign of every third-order moment, so when one of them
 // has the opposite sign of the taught image's (both above the threshold), alpha is taken on the
 // other branch, alpha +- pi. Alpha then lies on (-pi, pi], errors modulo 2 pi. The added pi is a
-// constant, so L_alpha is the same on both branches.
+// constant, so L_alpha is the same on both branches. ViSP's threshold holds for the taught
+// image; for the current one it is scaled as a third-order moment scales when the image only
+// brightens or grows (docs/alpha_full_turn.md, "The threshold").
 #include <cmath>
 
 #include "features/feature.h"
@@ -17,12 +19,25 @@ namespace pmvs {
 namespace {
 
 // ViSP's symmetry threshold on third-order moments, in the units both libraries use (I / 255,
-// pixel area 1 / (fx fy)): a moment this small carries no sign.
+// pixel area 1 / (fx fy)): a moment of the taught image this small carries no sign.
 constexpr double kMu3Threshold = 1e-6;
 
 double HalfTurnAlpha(const FeatureInput& in) {
   const MomentJets& mu = in.mu;
   return 0.5 * std::atan2(2.0 * mu(1, 1).v, mu(2, 0).v - mu(0, 2).v);
+}
+
+double Spread(const MomentJets& mu) { return (mu(2, 0).v + mu(0, 2).v) / mu(0, 0).v; }
+
+// The threshold for the current image. An image brightened by g and grown by k (spread k^2)
+// has mu_pq scaled by g k^(p+q+2): third-order moments by g k^5 = (m00 / m00*) k^3. The
+// threshold follows, so that a far view, whose third-order moments are (Z*/Z)^5 of the taught
+// ones, is judged on the same scale as the taught image.
+double CurrentThreshold(const MomentJets& mu, const AlphaReference& ref) {
+  if (!(ref.m00 > 0 && ref.spread > 0 && mu(0, 0).v > 0)) return kMu3Threshold;
+  const double k2 = Spread(mu) / ref.spread;
+  if (!(k2 > 0)) return kMu3Threshold;
+  return kMu3Threshold * (mu(0, 0).v / ref.m00) * k2 * std::sqrt(k2);
 }
 
 // (mu30, mu21, mu12, mu03) of the image seen in coordinates turned by angle d:
@@ -42,25 +57,31 @@ std::array<double, 4> TurnedMu3(const MomentJets& mu, double d) {
 
 AlphaReference MakeAlphaReference(const FeatureInput& taught) {
   const MomentJets& mu = taught.mu;
-  return {HalfTurnAlpha(taught), {mu(3, 0).v, mu(2, 1).v, mu(1, 2).v, mu(0, 3).v}};
+  return {HalfTurnAlpha(taught), {mu(3, 0).v, mu(2, 1).v, mu(1, 2).v, mu(0, 3).v}, mu(0, 0).v,
+          Spread(mu)};
+}
+
+bool AlphaOtherBranch(const FeatureInput& in) {
+  if (!in.full_turn()) return false;
+  const AlphaReference& ref = *in.alpha_reference;
+  bool symmetric = true;  // a reference without third-order moments cannot pick a branch
+  for (double r : ref.mu3) symmetric = symmetric && std::abs(r) <= kMu3Threshold;
+  if (symmetric) return false;
+  const std::array<double, 4> turned = TurnedMu3(in.mu, HalfTurnAlpha(in) - ref.alpha);
+  const double threshold = CurrentThreshold(in.mu, ref);
+  for (int i = 0; i < 4; ++i) {
+    if (std::abs(turned[i]) > threshold && std::abs(ref.mu3[i]) > kMu3Threshold &&
+        turned[i] * ref.mu3[i] < 0) {
+      return true;
+    }
+  }
+  return false;
 }
 
 Jet FeatureAlpha(const FeatureInput& in) {
   const MomentJets& mu = in.mu;
   Jet alpha = Jet(0.5) * atan2(Jet(2.0) * mu(1, 1), mu(2, 0) - mu(0, 2));
-  if (!in.full_turn()) return alpha;
-  const AlphaReference& ref = *in.alpha_reference;
-  bool symmetric = true;  // a reference without third-order moments cannot pick a branch
-  for (double r : ref.mu3) symmetric = symmetric && std::abs(r) <= kMu3Threshold;
-  if (symmetric) return alpha;
-  const std::array<double, 4> turned = TurnedMu3(mu, alpha.v - ref.alpha);
-  for (int i = 0; i < 4; ++i) {
-    if (std::abs(turned[i]) > kMu3Threshold && std::abs(ref.mu3[i]) > kMu3Threshold &&
-        turned[i] * ref.mu3[i] < 0) {
-      alpha.v += alpha.v < 0 ? M_PI : -M_PI;
-      break;
-    }
-  }
+  if (AlphaOtherBranch(in)) alpha.v += alpha.v < 0 ? M_PI : -M_PI;
   return alpha;
 }
 

@@ -16,10 +16,13 @@
 namespace pmvs {
 
 // What full-turn alpha keeps of the taught image: its half-turn alpha and its third-order centred
-// moments (mu30, mu21, mu12, mu03), the reference ViSP's vpMomentAlpha takes.
+// moments (mu30, mu21, mu12, mu03), the reference ViSP's vpMomentAlpha takes, and the image's
+// photometric area m00 and spread (mu20 + mu02) / m00, which scale the sign threshold
+// (docs/alpha_full_turn.md, "The threshold").
 struct AlphaReference {
   double alpha = 0;
   std::array<double, 4> mu3{};
+  double m00 = 0, spread = 0;
 };
 
 // Everything a moment feature may read. m and mu hold orders 0..3 as jets.
@@ -70,6 +73,8 @@ FeatureVector StackFeatures(const std::vector<std::string>& names, const Feature
 
 // The reference of full-turn alpha, from the taught image's moments.
 AlphaReference MakeAlphaReference(const FeatureInput& taught);
+// Full-turn alpha takes the other branch, alpha +- pi, for this image (false in half turn).
+bool AlphaOtherBranch(const FeatureInput& in);
 
 // s - s*, with angle features wrapped to their period.
 Eigen::VectorXd FeatureError(const FeatureVector& s, const FeatureVector& s_star);

@@ -32,7 +32,7 @@ StopPolicy::StopPolicy(const ServoConfig& servo, double frame_period_s)
 bool StopPolicy::Settled() const {
   const StopConfig& c = servo_.stop;
   const int w = c.settle_frames, n = static_cast<int>(errors_.size());
-  if (w < 2 || n <= w) return false;
+  if (w < 2 || n - since_ <= w) return false;
   const auto begin = errors_.end() - w, mid = begin + w / 2;
   if (!(Mean(mid, errors_.end()) > (1 - c.settle_fraction) * Mean(begin, mid))) return false;
   const Vector6d net = LogTwist(poses_[n - 1 - w].inverse() * poses_.back());
@@ -40,12 +40,12 @@ bool StopPolicy::Settled() const {
 }
 
 // The smallest |e| of the last no_progress_frames frames is not below (1 - progress_fraction)
-// times the smallest before them.
+// times the smallest before them, since the last error jump.
 bool StopPolicy::NoProgress() const {
   const StopConfig& c = servo_.stop;
   const int w = c.no_progress_frames, n = static_cast<int>(errors_.size());
-  if (w < 1 || n <= w) return false;
-  const double before = *std::min_element(errors_.begin(), errors_.end() - w);
+  if (w < 1 || n - since_ <= w) return false;
+  const double before = *std::min_element(errors_.begin() + since_, errors_.end() - w);
   const double recent = *std::min_element(errors_.end() - w, errors_.end());
   return !(recent < (1 - c.progress_fraction) * before);
 }
@@ -88,6 +88,7 @@ std::optional<StopVerdict> StopPolicy::Check(const FrameFacts& f) {
   growing_ = !errors_.empty() && cmd.error_norm > errors_.back() ? growing_ + 1 : 0;
   errors_.push_back(cmd.error_norm);
   poses_.push_back(f.camera_pose);
+  if (cmd.error_jump) since_ = static_cast<int>(errors_.size()) - 1;
   if (Settled()) {
     return stop(RunStatus::kSettled, "settle",
                 "|e| = " + Num(cmd.error_norm) + " stopped decreasing with the camera at rest");

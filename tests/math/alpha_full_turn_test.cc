@@ -3,6 +3,7 @@
 // axis over the whole circle, where the half-turn alpha of eq. (31) folds it into (-90, 90] deg,
 // and its interaction row is the half-turn one, checked against finite differences on both
 // branches.
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -31,10 +32,10 @@ Eigen::Isometry3d Pose(double rx, double ry, double rz, Eigen::Vector3d t) {
 }
 
 FeatureInput Input(const Eigen::Isometry3d& c_T_o,
-                   const std::optional<AlphaReference>& alpha_reference) {
+                   const std::optional<AlphaReference>& alpha_reference, float gain = 1) {
   PlaneWarpOptions opt;
   opt.supersample = 2;
-  const GrayImage img = WarpPlane(Texture(), kWidth, c_T_o, kK, opt);
+  const GrayImage img = WarpPlane(Texture(), kWidth, c_T_o, kK, opt) * gain;
   MomentOptions mo;
   mo.order = kFeatureMomentOrder;
   FeatureInput in = MakeFeatureInput(ComputeMoments(img, kK, mo), PlaneFromPose(c_T_o), kZstar, 0);
@@ -68,6 +69,43 @@ TEST(AlphaFullTurn, FollowsRotationsAboutTheOpticalAxisOverTheWholeCircle) {
                 theta_deg, e_full, e_half);
     EXPECT_NEAR(e_full, theta_deg, 2.0) << theta_deg;
     EXPECT_NEAR(e_half, std::remainder(theta_deg, 180.0), 2.0) << theta_deg;
+  }
+}
+
+// The same turns seen from twice the taught depth, and at half the brightness: the third-order
+// moments are then 1/32 and 1/64 of the taught ones, all below ViSP's absolute threshold (1e-6),
+// so an absolute threshold would leave alpha on the taught branch and read 150 deg as -30.
+// The scaled threshold (docs/alpha_full_turn.md, "The threshold") judges them on the taught
+// image's scale and picks the branch as it does at Z*.
+TEST(AlphaFullTurn, AFarOrDimViewPicksTheSameBranch) {
+  const Eigen::Isometry3d taught = Pose(0, 0, 10 * M_PI / 180, {0, 0, kZstar});
+  const FeatureInput in_star = Input(taught, std::nullopt);
+  const AlphaReference ref = MakeAlphaReference(in_star);
+  FeatureInput in_star_full = in_star;
+  in_star_full.alpha_reference = ref;
+  const FeatureVector s_full = StackFeatures({"alpha"}, in_star_full);
+  double largest_ref = 0;
+  for (double r : ref.mu3) largest_ref = std::max(largest_ref, std::abs(r));
+  ASSERT_GT(largest_ref, 1e-6);
+  for (double gain : {1.0, 0.5}) {
+    for (double theta_deg : {30.0, 150.0, -150.0, 170.0}) {
+      const double th = theta_deg * M_PI / 180;
+      const Eigen::Isometry3d c_T_o =
+          Pose(0.05, -0.04, th + 10 * M_PI / 180, {0.01, -0.01, 2 * kZstar});
+      const FeatureInput in = Input(c_T_o, ref, static_cast<float>(gain));
+      const double largest = std::max({std::abs(in.mu(3, 0).v), std::abs(in.mu(2, 1).v),
+                                       std::abs(in.mu(1, 2).v), std::abs(in.mu(0, 3).v)});
+      EXPECT_LT(largest, 1e-6) << "the far view's third-order moments should be below ViSP's threshold";
+      const FeatureVector full = StackFeatures({"alpha"}, in);
+      FeatureInput half_in = in;
+      half_in.alpha_reference.reset();
+      const double half = StackFeatures({"alpha"}, half_in).s(0);
+      const double e = Deg(FeatureError(full, s_full)(0));
+      std::printf("[alpha] at 2 Z*, gain %.1f, theta %6.1f deg: full-turn error %8.3f deg\n", gain,
+                  theta_deg, e);
+      EXPECT_NEAR(e, theta_deg, 2.0) << "gain " << gain << " theta " << theta_deg;
+      EXPECT_EQ(AlphaOtherBranch(in), std::abs(full.s(0) - half) > 1) << theta_deg;
+    }
   }
 }
 

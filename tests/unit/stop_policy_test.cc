@@ -87,6 +87,33 @@ TEST(StopPolicy, AFloorWithTheCameraTravellingIsNotSettledButStalls) {
   EXPECT_NEAR(f.frames, 301, 2);
 }
 
+// The shape of run 64 of the third fresh-pose set (docs/stop_rules.md, "pmvs against ViSP"): |e|
+// falls to 0.27, jumps by ~pi when full-turn alpha changes branch, then falls again, but stays
+// above 0.27 for more than 300 frames. Measured against the best error before the jump, that is
+// "no progress"; with the law's error_jump the window restarts at the jump, the run goes on and
+// converges. Without the flag the same errors stall at frame 320, 300 frames after the best.
+TEST(StopPolicy, AnErrorJumpRestartsTheProgressWindow) {
+  auto e_of = [](int i) {
+    return i < 20 ? 0.4 - 0.0065 * i : 3.0 * std::exp(-0.006 * (i - 20));
+  };
+  for (bool flag : {true, false}) {
+    Feeder f;
+    std::optional<StopVerdict> v;
+    for (int i = 0; i < 3000 && !v; ++i) {
+      f.cmd.error_jump = flag && i == 20;
+      v = f.Frame(e_of(i), Twist(0.1 * e_of(i)));
+    }
+    ASSERT_TRUE(v);
+    if (flag) {
+      EXPECT_EQ(v->status, RunStatus::kConverged) << v->message;
+      EXPECT_GT(f.frames, 1500);
+    } else {
+      EXPECT_EQ(v->status, RunStatus::kStalled) << v->message;
+      EXPECT_EQ(f.frames, 320);
+    }
+  }
+}
+
 // A climb of |e| for 200 frames (well past the older 30-frame rule) followed by a recovery: the
 // default rules let it run; the older rules, switched on, call it diverged at frame 30.
 TEST(StopPolicy, AClimbThatRecoversIsNotStoppedByDefault) {
