@@ -2,7 +2,7 @@
 # 50 random poses in each of 5 shells of growing |dT| and |dR|, for every law, on the gantry and
 # on the free-flying camera (which separates the law from the robot). 5 x 50 x 4 x 2 = 2000 runs (the first campaign: 5 x 100 x 4, gantry only)
 # at 320x240 (drop the two camera keys for 640x480). Each law at its reference tuning: the moment
-# laws with full-turn alpha (ViSP's rule, docs/alpha_full_turn.md) and lambda = 0.5; pure
+# laws with full-turn alpha (ViSP's rule, its threshold scaled: docs/alpha_full_turn.md) and lambda = 0.5; pure
 # luminance at ViSP's example gain, lambda = 30, with its mu schedule (0.01, then 1e-4 after 90
 # iterations; also the hybrid law's luminance phase). The evidence-based stop rules and their
 # failure causes: docs/stop_rules.md. Shard it (scripts/campaign.sbatch) or run it with --jobs.

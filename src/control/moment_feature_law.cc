@@ -25,9 +25,12 @@ double TargetPercentile90(const GrayImage& I) {
 
 namespace {
 
-// A branch change of full-turn alpha moves |e_alpha| by |pi - 2 |e_alpha||. Near |e_alpha| =
-// pi/2 that is small and errors stay comparable; beyond this it is a jump.
-constexpr double kAlphaJump = M_PI / 4;
+// A branch change of full-turn alpha moves e_alpha by pi (modulo 2 pi), and |e_alpha| by
+// |pi - 2 |e_alpha||. Motion moves alpha by a few hundredths of a radian per frame, and its
+// error's wrap at +-pi leaves |e_alpha| unchanged. So a frame is an error jump when e_alpha moved
+// by more than pi/2 (modulo 2 pi) and |e_alpha| by more than pi/4: near |e_alpha| = pi/2 a
+// branch change leaves |e| where it was, and errors on its two sides stay comparable.
+constexpr double kAlphaStep = M_PI / 2, kAlphaJump = M_PI / 4;
 
 }  // namespace
 
@@ -104,12 +107,11 @@ ServoCommand MomentFeatureLaw::Step(const ServoFrame& f) {
   out.error_norm = out.e.norm();
   // Full-turn alpha changed branch and |e| jumped with it (ServoCommand::error_jump).
   if (alpha_index_ >= 0 && alpha_index_ < out.e.size() && in.full_turn()) {
-    const int branch = AlphaOtherBranch(in) ? 1 : 0;
-    const double a = std::abs(out.e(alpha_index_));
-    out.error_jump = last_branch_ >= 0 && branch != last_branch_ &&
-                     std::abs(a - last_alpha_error_) > kAlphaJump;
-    last_branch_ = branch;
-    last_alpha_error_ = a;
+    const double e = out.e(alpha_index_), last = last_alpha_error_;
+    out.error_jump = std::isfinite(last) &&
+                     std::abs(std::remainder(e - last, 2 * M_PI)) > kAlphaStep &&
+                     std::abs(std::abs(e) - std::abs(last)) > kAlphaJump;
+    last_alpha_error_ = e;
   }
   Eigen::MatrixXd L = s_star_.L;
   if (config_.interaction == "current") L = s.L;

@@ -5,6 +5,7 @@
 // m00 < lost_m00_fraction m00*. A subclass says only which moments and which jets.
 #pragma once
 #include <array>
+#include <cmath>
 #include <string>
 
 #include "control/servo_law.h"
@@ -38,9 +39,8 @@ class MomentFeatureLaw : public ServoLaw {
   FeatureInput Input(const Moments& m, const Plane& plane) const;
 
   double zstar_ = 1, area_star_ = 0, p90_star_ = 0;
-  int alpha_index_ = -1;          // alpha's row in s, or -1
-  int last_branch_ = -1;          // full-turn alpha on the other branch at the previous frame
-  double last_alpha_error_ = -1;  // |e_alpha| of the previous frame, -1 before the first
+  int alpha_index_ = -1;            // alpha's row in s, or -1
+  double last_alpha_error_ = NAN;   // e_alpha of the previous frame (NaN before the first)
   std::optional<AlphaReference> alpha_reference_;  // servo.alpha full_turn: of the taught image
   FeatureVector s_star_;
 };

@@ -66,7 +66,8 @@ struct ServoConfig {
   StopConfig stop;
   // Moment laws: alpha on (-pi/2, pi/2] with errors modulo pi (half_turn, eq. 31), or on
   // (-pi, pi] with errors modulo 2 pi (full_turn: the branch picked from the third-order moments
-  // against the taught image's, ViSP's rule; docs/alpha_full_turn.md).
+  // against the taught image's, ViSP's rule with the threshold scaled to the image;
+  // docs/alpha_full_turn.md).
   std::string alpha = "half_turn";
   // Moments law: estimate a global intensity gain between the desired and current images (ratio of
   // the 90th percentiles of the non-background pixels) and divide it out before the moments.

@@ -53,15 +53,8 @@ std::array<double, 4> TurnedMu3(const MomentJets& mu, double d) {
           -s * s * s * m30 + 3 * s * s * c * m21 - 3 * s * c * c * m12 + c * c * c * m03};
 }
 
-}  // namespace
-
-AlphaReference MakeAlphaReference(const FeatureInput& taught) {
-  const MomentJets& mu = taught.mu;
-  return {HalfTurnAlpha(taught), {mu(3, 0).v, mu(2, 1).v, mu(1, 2).v, mu(0, 3).v}, mu(0, 0).v,
-          Spread(mu)};
-}
-
-bool AlphaOtherBranch(const FeatureInput& in) {
+// Full-turn alpha takes the other branch, alpha +- pi, for this image (false in half turn).
+bool OtherBranch(const FeatureInput& in) {
   if (!in.full_turn()) return false;
   const AlphaReference& ref = *in.alpha_reference;
   bool symmetric = true;  // a reference without third-order moments cannot pick a branch
@@ -78,10 +71,18 @@ bool AlphaOtherBranch(const FeatureInput& in) {
   return false;
 }
 
+}  // namespace
+
+AlphaReference MakeAlphaReference(const FeatureInput& taught) {
+  const MomentJets& mu = taught.mu;
+  return {HalfTurnAlpha(taught), {mu(3, 0).v, mu(2, 1).v, mu(1, 2).v, mu(0, 3).v}, mu(0, 0).v,
+          Spread(mu)};
+}
+
 Jet FeatureAlpha(const FeatureInput& in) {
   const MomentJets& mu = in.mu;
   Jet alpha = Jet(0.5) * atan2(Jet(2.0) * mu(1, 1), mu(2, 0) - mu(0, 2));
-  if (AlphaOtherBranch(in)) alpha.v += alpha.v < 0 ? M_PI : -M_PI;
+  if (OtherBranch(in)) alpha.v += alpha.v < 0 ? M_PI : -M_PI;
   return alpha;
 }
 

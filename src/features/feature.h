@@ -73,8 +73,6 @@ FeatureVector StackFeatures(const std::vector<std::string>& names, const Feature
 
 // The reference of full-turn alpha, from the taught image's moments.
 AlphaReference MakeAlphaReference(const FeatureInput& taught);
-// Full-turn alpha takes the other branch, alpha +- pi, for this image (false in half turn).
-bool AlphaOtherBranch(const FeatureInput& in);
 
 // s - s*, with angle features wrapped to their period.
 Eigen::VectorXd FeatureError(const FeatureVector& s, const FeatureVector& s_star);

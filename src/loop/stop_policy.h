@@ -11,10 +11,11 @@
 //   joint_limit     a joint held at a limit for joint_limit_frames     -> joint_limit
 //   settle          |e| stopped decreasing, the camera at rest over the window -> settled
 //   no_progress     the best |e| has not improved for no_progress_frames -> stalled
-// Both windows count from the last frame where the law reported an error jump (a feature changed
-// branch, ServoCommand::error_jump): errors on either side of it are not comparable.
 //   growth          the older heuristics (off by default)              -> diverged
 //   max_iterations  the budget ran out                                 -> max_iterations
+// The settle and no-progress windows count from the last frame where the law reported an error
+// jump (a feature changed branch, ServoCommand::error_jump): errors on either side of it are not
+// comparable.
 #pragma once
 #include <optional>
 #include <string>

@@ -95,16 +95,11 @@ TEST(AlphaFullTurn, AFarOrDimViewPicksTheSameBranch) {
       const FeatureInput in = Input(c_T_o, ref, static_cast<float>(gain));
       const double largest = std::max({std::abs(in.mu(3, 0).v), std::abs(in.mu(2, 1).v),
                                        std::abs(in.mu(1, 2).v), std::abs(in.mu(0, 3).v)});
-      EXPECT_LT(largest, 1e-6) << "the far view's third-order moments should be below ViSP's threshold";
-      const FeatureVector full = StackFeatures({"alpha"}, in);
-      FeatureInput half_in = in;
-      half_in.alpha_reference.reset();
-      const double half = StackFeatures({"alpha"}, half_in).s(0);
-      const double e = Deg(FeatureError(full, s_full)(0));
+      EXPECT_LT(largest, 1e-6) << "the far view's third-order moments: below ViSP's threshold";
+      const double e = Deg(FeatureError(StackFeatures({"alpha"}, in), s_full)(0));
       std::printf("[alpha] at 2 Z*, gain %.1f, theta %6.1f deg: full-turn error %8.3f deg\n", gain,
                   theta_deg, e);
       EXPECT_NEAR(e, theta_deg, 2.0) << "gain " << gain << " theta " << theta_deg;
-      EXPECT_EQ(AlphaOtherBranch(in), std::abs(full.s(0) - half) > 1) << theta_deg;
     }
   }
 }

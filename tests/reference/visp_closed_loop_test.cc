@@ -1,7 +1,7 @@
 // pmvs against ViSP 3.5's own closed loop from the same initial poses (docs/stop_rules.md, "The
 // ViSP reference"). ViSP: vpImageSimulator + vpMomentCommon / vpFeatureMomentCommon + vpServo (L
 // at the desired pose) + vpSimulatorCamera (tests/reference/visp_closed_loop.h). pmvs: the
-// moments law with full-turn alpha (ViSP's alpha rule) on the free-flying camera, its twist
+// moments law with full-turn alpha (ViSP's alpha rule, its threshold scaled) on the free-flying camera, its twist
 // saturated as vpSimulatorCamera saturates it (1 m/s, 90 deg/s), rendered by MuJoCo. The scene is the convergence-domain campaign's: 320x240, fovy 45 deg, natural.png
 // 0.4 m wide, Z* = 0.8 m, rz* = 10 deg, lambda = 0.5, 25 Hz (ViSP's 40 ms sampling). The poses
 // are six of the moments law's failures on the gantry in the first campaign

@@ -1,0 +1,85 @@
+// The moment laws' error-jump flag (ServoCommand::error_jump, docs/stop_rules.md): raised on a
+// frame where full-turn alpha changes branch and |e| jumps with it, and on no other. Images are
+// ray-cast (tests/support/cpu_loop.h) of an asymmetric texture turned about the optical axis
+// from the taught pose, so the true alpha error of each frame is the turn.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "control/servo_law.h"
+#include "cpu_loop.h"
+#include "test_support.h"
+
+namespace pmvs {
+namespace {
+
+constexpr double kZstar = 0.8, kRzStar = 10;
+
+struct Stepper {
+  explicit Stepper(const std::string& alpha) {
+    scene.texture = test::SmoothTexture(256);
+    config.law = "moments";
+    config.alpha = alpha;
+    law = MakeServoLaw(config);
+    const Eigen::Isometry3d desired = test::TargetPose({0, 0, kZstar}, {0, 0, kRzStar});
+    law->Teach(test::CpuRender(scene, desired), scene.k, PlaneFromPose(desired));
+  }
+  // One frame with the target turned by theta_deg about the optical axis from the taught pose.
+  ServoCommand Step(double theta_deg) {
+    const Eigen::Isometry3d c_T_o = test::TargetPose({0, 0, kZstar}, {0, 0, kRzStar + theta_deg});
+    const GrayImage img = test::CpuRender(scene, c_T_o);
+    ServoFrame f;
+    f.image = &img;
+    f.k = scene.k;
+    f.iteration = frame++;
+    f.true_plane = PlaneFromPose(c_T_o);
+    return law->Step(f);
+  }
+  test::CpuScene scene;
+  ServoConfig config;
+  std::unique_ptr<ServoLaw> law;
+  int frame = 0;
+};
+
+double AlphaErrorDeg(const ServoCommand& c) { return c.e(5) * 180 / M_PI; }
+
+TEST(ErrorJump, RaisedWhereFullTurnAlphaChangesBranchAndOnlyThere) {
+  Stepper s("full_turn");
+  // theta (deg) of each frame, and whether that frame is a jump of |e_alpha|.
+  const std::vector<std::pair<double, bool>> frames = {
+      {30, false},    // the first frame has nothing to jump from
+      {33, false},    // motion
+      {83, false},    // fast motion, 50 deg in a frame and back: |e| moves by more than 45 deg,
+      {33, false},    // but e by less than 90: no change of branch
+      {213, true},    // the image turned by half a turn: e_alpha 33 -> -147 deg, |e| 33 -> 147
+      {215, false},   // motion on the new branch
+      {178, false},   // back to 178, then across the wrap of the error at +-180:
+      {182, false},   // e_alpha 178 -> -178 deg, |e| unchanged
+  };
+  for (const auto& [theta, jump] : frames) {
+    const ServoCommand c = s.Step(theta);
+    ASSERT_EQ(c.status, LawStatus::kOk) << c.message;
+    EXPECT_NEAR(AlphaErrorDeg(c), std::remainder(theta, 360.0), 2.0) << theta;
+    EXPECT_EQ(c.error_jump, jump) << "theta " << theta << " deg";
+  }
+  // A half turn from 88 to 268 deg (e_alpha 88 -> -92) leaves |e| near 90 deg: errors on both
+  // sides stay comparable, so it is no jump.
+  Stepper t("full_turn");
+  for (double theta : {88.0, 268.0}) {
+    const ServoCommand c = t.Step(theta);
+    EXPECT_NEAR(AlphaErrorDeg(c), std::remainder(theta, 360.0), 2.0) << theta;
+    EXPECT_FALSE(c.error_jump) << theta;
+  }
+}
+
+TEST(ErrorJump, NeverRaisedWithHalfTurnAlpha) {
+  Stepper s("half_turn");
+  for (double theta : {30.0, 33.0, 213.0, 215.0, 88.0, 95.0, 268.0}) {
+    const ServoCommand c = s.Step(theta);
+    ASSERT_EQ(c.status, LawStatus::kOk) << c.message;
+    EXPECT_FALSE(c.error_jump) << theta;
+  }
+}
+
+}  // namespace
+}  // namespace pmvs
