@@ -45,26 +45,44 @@ FeatureInput Input(const Eigen::Isometry3d& c_T_o,
 
 double Deg(double rad) { return rad * 180 / M_PI; }
 
+// The taught image (rz* = 10 deg, as in the paper's simulation), its full-turn reference and its
+// alpha both ways.
+struct Taught {
+  FeatureInput in;
+  AlphaReference ref;
+  FeatureVector s_half, s_full;
+};
+
+Taught TaughtAlpha() {
+  Taught t;
+  t.in = Input(Pose(0, 0, 10 * M_PI / 180, {0, 0, kZstar}), std::nullopt);
+  t.ref = MakeAlphaReference(t.in);
+  FeatureInput in_full = t.in;
+  in_full.alpha_reference = t.ref;
+  t.s_half = StackFeatures({"alpha"}, t.in);
+  t.s_full = StackFeatures({"alpha"}, in_full);
+  return t;
+}
+
+// The target turned by theta_deg about the optical axis from the taught pose, plus a small
+// tilt and offset, at depth z.
+Eigen::Isometry3d Turned(double theta_deg, double z) {
+  return Pose(0.05, -0.04, (theta_deg + 10) * M_PI / 180, {0.01, -0.01, z});
+}
+
 // The target turned by theta about the optical axis from the taught pose (rz* = 10 deg, as in
 // the paper's simulation), plus a small tilt: the full-turn error is theta, the half-turn error
 // theta folded modulo 180 deg.
 TEST(AlphaFullTurn, FollowsRotationsAboutTheOpticalAxisOverTheWholeCircle) {
-  const Eigen::Isometry3d taught = Pose(0, 0, 10 * M_PI / 180, {0, 0, kZstar});
-  const FeatureInput in_star = Input(taught, std::nullopt);
-  const AlphaReference ref = MakeAlphaReference(in_star);
-  FeatureInput in_star_full = in_star;
-  in_star_full.alpha_reference = ref;
-  const FeatureVector s_half = StackFeatures({"alpha"}, in_star);
-  const FeatureVector s_full = StackFeatures({"alpha"}, in_star_full);
-  EXPECT_EQ(s_half.s(0), s_full.s(0));  // the taught image is on its own branch
-  EXPECT_DOUBLE_EQ(s_full.period[0], 2 * M_PI);
+  const Taught t = TaughtAlpha();
+  EXPECT_EQ(t.s_half.s(0), t.s_full.s(0));  // the taught image is on its own branch
+  EXPECT_DOUBLE_EQ(t.s_full.period[0], 2 * M_PI);
   for (double theta_deg : {30.0, 100.0, 150.0, 170.0, -100.0, -150.0, -170.0}) {
-    const double th = theta_deg * M_PI / 180;
-    const Eigen::Isometry3d c_T_o = Pose(0.05, -0.04, th + 10 * M_PI / 180, {0.01, -0.01, kZstar});
-    const FeatureVector full = StackFeatures({"alpha"}, Input(c_T_o, ref));
+    const Eigen::Isometry3d c_T_o = Turned(theta_deg, kZstar);
+    const FeatureVector full = StackFeatures({"alpha"}, Input(c_T_o, t.ref));
     const FeatureVector half = StackFeatures({"alpha"}, Input(c_T_o, std::nullopt));
-    const double e_full = Deg(FeatureError(full, s_full)(0));
-    const double e_half = Deg(FeatureError(half, s_half)(0));
+    const double e_full = Deg(FeatureError(full, t.s_full)(0));
+    const double e_half = Deg(FeatureError(half, t.s_half)(0));
     std::printf("[alpha] theta %6.1f deg: full-turn error %8.3f deg, half-turn %8.3f deg\n",
                 theta_deg, e_full, e_half);
     EXPECT_NEAR(e_full, theta_deg, 2.0) << theta_deg;
@@ -78,25 +96,17 @@ TEST(AlphaFullTurn, FollowsRotationsAboutTheOpticalAxisOverTheWholeCircle) {
 // The scaled threshold (docs/alpha_full_turn.md, "The threshold") judges them on the taught
 // image's scale and picks the branch as it does at Z*.
 TEST(AlphaFullTurn, AFarOrDimViewPicksTheSameBranch) {
-  const Eigen::Isometry3d taught = Pose(0, 0, 10 * M_PI / 180, {0, 0, kZstar});
-  const FeatureInput in_star = Input(taught, std::nullopt);
-  const AlphaReference ref = MakeAlphaReference(in_star);
-  FeatureInput in_star_full = in_star;
-  in_star_full.alpha_reference = ref;
-  const FeatureVector s_full = StackFeatures({"alpha"}, in_star_full);
+  const Taught t = TaughtAlpha();
   double largest_ref = 0;
-  for (double r : ref.mu3) largest_ref = std::max(largest_ref, std::abs(r));
+  for (double r : t.ref.mu3) largest_ref = std::max(largest_ref, std::abs(r));
   ASSERT_GT(largest_ref, 1e-6);
   for (double gain : {1.0, 0.5}) {
     for (double theta_deg : {30.0, 150.0, -150.0, 170.0}) {
-      const double th = theta_deg * M_PI / 180;
-      const Eigen::Isometry3d c_T_o =
-          Pose(0.05, -0.04, th + 10 * M_PI / 180, {0.01, -0.01, 2 * kZstar});
-      const FeatureInput in = Input(c_T_o, ref, static_cast<float>(gain));
+      const FeatureInput in = Input(Turned(theta_deg, 2 * kZstar), t.ref, static_cast<float>(gain));
       const double largest = std::max({std::abs(in.mu(3, 0).v), std::abs(in.mu(2, 1).v),
                                        std::abs(in.mu(1, 2).v), std::abs(in.mu(0, 3).v)});
       EXPECT_LT(largest, 1e-6) << "the far view's third-order moments: below ViSP's threshold";
-      const double e = Deg(FeatureError(StackFeatures({"alpha"}, in), s_full)(0));
+      const double e = Deg(FeatureError(StackFeatures({"alpha"}, in), t.s_full)(0));
       std::printf("[alpha] at 2 Z*, gain %.1f, theta %6.1f deg: full-turn error %8.3f deg\n", gain,
                   theta_deg, e);
       EXPECT_NEAR(e, theta_deg, 2.0) << "gain " << gain << " theta " << theta_deg;
