@@ -96,7 +96,7 @@ const bool kPathBenchmarks = [] {
   return true;
 }();
 
-// servo.black_level's cost (core/dark_background.h): the 5 x 5 mask on the same image as float,
+// servo.moments.black_level's cost (core/dark_background.h): the 5 x 5 mask on the same image as float,
 // then the moments of the masked, non-integer image (the double path), against the same float
 // image unmasked (integer-valued: the same path).
 const pmvs::GrayImage& FloatImage() {

@@ -24,9 +24,9 @@ servo:
   dof: [vx, vy, vz, wz]
   gain: 0.2
   interaction: desired
-  # The paper's alpha (eq. 31, on a half turn); servo.alpha's default is full_turn
+  # The paper's alpha (eq. 31, on a half turn); servo.moments.alpha's default is full_turn
   # (docs/alpha_full_turn.md).
-  alpha: half_turn
+  moments: {alpha: half_turn}
   max_iterations: 3000  # lambda = 0.2 is slow: |e| falls by e^-0.2 per simulated second
   tolerance: 1.0e-6
 # In B1 the lighting of the desired image differs from the run's, and part of the texture is

@@ -30,8 +30,8 @@ servo:
   dof: [vx, vy, vz, wx, wy, wz]
   gain: 0.7
   interaction: desired
-  # The paper's alpha (eq. 31, on a half turn); servo.alpha's default is full_turn
+  # The paper's alpha (eq. 31, on a half turn); servo.moments.alpha's default is full_turn
   # (docs/alpha_full_turn.md).
-  alpha: half_turn
+  moments: {alpha: half_turn}
   max_iterations: 1500
   tolerance: 1.0e-6

@@ -17,7 +17,7 @@ set:
   - texture=textures/natural.png
   - camera.width=320
   - camera.height=240
-  - servo.alpha=full_turn
+  - servo.moments.alpha=full_turn
   - servo.luminance.gain=30
 sampler:
   kind: random

@@ -11,7 +11,7 @@ set:
   - texture=textures/natural.png
   - camera.width=320
   - camera.height=240
-  - servo.alpha=full_turn
+  - servo.moments.alpha=full_turn
   - robot.model=free_camera
 sampler:
   kind: list

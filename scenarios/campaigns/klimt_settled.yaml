@@ -9,7 +9,7 @@ set:
   - texture=textures/klimt.png
   - camera.width=320
   - camera.height=240
-  - servo.alpha=full_turn
+  - servo.moments.alpha=full_turn
 sampler:
   kind: random
   shells: 1

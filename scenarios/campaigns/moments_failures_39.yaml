@@ -55,13 +55,13 @@ sampler:
 laws: [moments]
 variants:
   - name: gantry_half_turn
-    set: [servo.alpha=half_turn]
+    set: [servo.moments.alpha=half_turn]
   - name: gantry_full_turn
-    set: [servo.alpha=full_turn]
+    set: [servo.moments.alpha=full_turn]
   - name: free_half_turn
-    set: [robot.model=free_camera, servo.alpha=half_turn]
+    set: [robot.model=free_camera, servo.moments.alpha=half_turn]
   - name: free_full_turn
-    set: [robot.model=free_camera, servo.alpha=full_turn]
+    set: [robot.model=free_camera, servo.moments.alpha=full_turn]
 success:
   translation_mm: 1.0
   rotation_deg: 0.1

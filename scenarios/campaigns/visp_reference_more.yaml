@@ -14,7 +14,7 @@ set:
   - robot.model=free_camera
   - robot.max_linear_speed=1
   - robot.max_angular_speed=1.5707963
-  - servo.alpha=full_turn
+  - servo.moments.alpha=full_turn
 sampler:
   kind: random
   shells: 1
@@ -29,7 +29,7 @@ laws: [moments]
 variants:
   - name: full_turn
   - name: full_turn_visp
-    set: [servo.alpha=full_turn_visp]
+    set: [servo.moments.alpha=full_turn_visp]
 success:
   translation_mm: 1.0
   rotation_deg: 0.1

@@ -1,8 +1,8 @@
 # Robustness suite (docs/robustness.md): Gaussian noise sigma = 10 gray levels, with the
-# dark-background mask servo.black_level (src/core/dark_background.h)
+# dark-background mask servo.moments.black_level (src/core/dark_background.h)
 # Base: 6 DOF from dT = [0.05, -0.04, 0.15] m, dR = [5, -5, 15] deg, natural.png, 320 x 240.
 name: rob_noise_10_black_level
-description: "Gaussian noise sigma = 10 gray levels, servo.black_level = 20"
+description: "Gaussian noise sigma = 10 gray levels, servo.moments.black_level = 20"
 scene: models/scene_plane.xml
 texture: textures/natural.png
 camera:
@@ -26,7 +26,7 @@ servo:
   interaction: desired
   max_iterations: 900
   tolerance: 1.0e-6
-  black_level: 20
+  moments: {black_level: 20}
 output:
   frame_every: 0
 perturbations:

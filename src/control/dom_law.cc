@@ -101,8 +101,8 @@ class DomLaw : public ServoLaw {
     mse_.push_back(facts.rms * facts.rms);
     const int order = Order();
     // The basis of this frame, and the taught image's sums in it.
-    const std::string& mode = config_.interaction;
-    const bool need_current_L = mode != "desired";
+    const Interaction mode = config_.interaction;
+    const bool need_current_L = mode != Interaction::kDesired;
     DomAxisParameters qx, qy;
     DomBasis basis;
     DomProjection star;
@@ -112,18 +112,18 @@ class DomLaw : public ServoLaw {
     } else {
       PlaceDomParameters(family_, ComputeDomImageStats(*f.image, grid_), stats_star_, grid_, qx, qy);
       basis = MakeDomBasis(family_, grid_, order + 2, qx, qy);
-      star = ProjectDom(desired_, k_, basis, mode != "current");
+      star = ProjectDom(desired_, k_, basis, mode != Interaction::kCurrent);
     }
     const DomProjection cur =
         ProjectDom(*f.image, f.k, need_current_L ? Truncated(basis, order + 2) : Truncated(basis, order),
                    need_current_L);
     const Eigen::VectorXd e = DomMoments(cur, order) - DomMoments(star, order);
     Eigen::MatrixXd L;
-    if (mode != "current") L = DomInteraction(star, basis, k_, plane_, order);
+    if (mode != Interaction::kCurrent) L = DomInteraction(star, basis, k_, plane_, order);
     if (need_current_L) {  // the paper measures depth (RGB-D): here the simulator's plane
       const Plane plane = f.true_plane ? *f.true_plane : plane_;
       const Eigen::MatrixXd Lc = DomInteraction(cur, basis, f.k, plane, order);
-      L = mode == "current" ? Lc : 0.5 * (L + Lc);
+      L = mode == Interaction::kCurrent ? Lc : 0.5 * (L + Lc);
     }
     out.s = Logged(order, qx, qy);
     out.s_star = out.s;

@@ -3,7 +3,7 @@
 // servo.law: <name> selects it; factory(const ServoConfig&) makes it. A law with parameters owns
 // the block servo.<params_key>: params() returns it at its defaults (LawParamsOf<T>, T with its own
 // Fields, in the law's file; control/law_params.h). A law without one says "", NoLawParams.
-PMVS_LAW(moments, MakeMomentsLaw, "", NoLawParams, "photometric moments, v = -lambda pinv(L) (s - s*) (eq. 35)")  // moments_law.cc
+PMVS_LAW(moments, MakeMomentsLaw, "moments", MomentsLawParams, "photometric moments, v = -lambda pinv(L) (s - s*) (eq. 35)")  // moments_law.cc
 PMVS_LAW(luminance, MakeLuminanceLaw, "luminance", LuminanceLawParams, "pure luminance, Levenberg-Marquardt (Collewet & Marchand 2011)")  // luminance_law.cc
 PMVS_LAW(hybrid, MakeHybridLaw, "hybrid", HybridLawParams, "moments, then luminance near convergence (the paper's advice)")  // hybrid_law.cc
 PMVS_LAW(weighted_moments, MakeWeightedMomentsLaw, "weighted", WeightedMomentsLawParams, "weighted photometric moments, w = exp(-K r^4) vanishing at the border: the target may cross it")  // weighted_moments_law.cc

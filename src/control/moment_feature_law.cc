@@ -7,6 +7,7 @@
 #include "control/twist_solver.h"
 #include "core/dark_background.h"
 #include "core/error.h"
+#include "schema/fields.h"
 
 namespace pmvs {
 
@@ -34,23 +35,27 @@ constexpr double kAlphaStep = M_PI / 2, kAlphaJump = M_PI / 4;
 
 }  // namespace
 
-MomentFeatureLaw::MomentFeatureLaw(const ServoConfig& c) : config_(c), mask_(DofMask(c.dof)) {
+const std::vector<std::pair<std::string, AlphaMode>>& AlphaModeNames() {
+  static const std::vector<std::pair<std::string, AlphaMode>> names = {
+      {"full_turn", AlphaMode::kFullTurn},
+      {"full_turn_visp", AlphaMode::kFullTurnVisp},
+      {"half_turn", AlphaMode::kHalfTurn}};
+  return names;
+}
+
+void Fields(FieldVisitor& v, MomentParams& p) {
+  v.Enum("alpha", p.alpha, AlphaModeNames());
+  v.Bool("intensity_compensation", p.intensity_compensation);
+  v.Double("black_level", p.black_level,
+           Range{0, 255, false, true, "must be a number of gray levels in [0, 255)"});
+}
+
+MomentFeatureLaw::MomentFeatureLaw(const ServoConfig& c)
+    : config_(c), p_(c.law_params.Get<MomentParams>()), mask_(DofMask(c.dof)) {
   for (const std::string& f : c.features) FindFeature(f);  // unknown names fail early
   const auto alpha = std::find(c.features.begin(), c.features.end(), "alpha");
   if (alpha != c.features.end()) alpha_index_ = static_cast<int>(alpha - c.features.begin());
-  if (c.alpha != "half_turn" && c.alpha != "full_turn" && c.alpha != "full_turn_visp") {
-    throw InputError("servo.alpha: '" + c.alpha +
-                     "' is not one of half_turn, full_turn, full_turn_visp");
-  }
-  if (c.interaction == "current") {
-    interaction_ = Interaction::kCurrent;
-  } else if (c.interaction == "mean") {
-    interaction_ = Interaction::kMean;
-  } else if (c.interaction != "desired") {
-    throw InputError("servo.interaction: '" + c.interaction +
-                     "' is not one of desired, current, mean");
-  }
-  alpha_effective_ = c.alpha;
+  alpha_effective_ = FieldVisitor::NameOf(p_.alpha, AlphaModeNames());
 }
 
 std::vector<std::string> MomentFeatureLaw::DiagnosticNames() const {
@@ -61,7 +66,8 @@ std::vector<std::string> MomentFeatureLaw::DiagnosticNames() const {
 
 nlohmann::json MomentFeatureLaw::Summary() const {
   nlohmann::json j;
-  j["alpha"] = {{"mode", config_.alpha}, {"effective", alpha_effective_}};
+  j["alpha"] = {{"mode", FieldVisitor::NameOf(p_.alpha, AlphaModeNames())},
+                {"effective", alpha_effective_}};
   if (alpha_reference_) {
     const std::array<double, 4> r = alpha_reference_->Judged();
     j["alpha"]["reference_mu3"] = std::vector<double>(r.begin(), r.end());
@@ -71,27 +77,28 @@ nlohmann::json MomentFeatureLaw::Summary() const {
 
 void MomentFeatureLaw::Teach(const GrayImage& taught, const Intrinsics& k, const Plane& plane) {
   zstar_ = 1 / plane.C;  // the desired plane is parallel: C = 1/Z*
-  if (config_.intensity_compensation) p90_star_ = TargetPercentile90(taught);
+  if (p_.intensity_compensation) p90_star_ = TargetPercentile90(taught);
   const GrayImage desired =
-      config_.black_level > 0 ? MaskDarkBackground(taught, config_.black_level) : taught;
+      p_.black_level > 0 ? MaskDarkBackground(taught, p_.black_level) : taught;
   Configure(desired, k);
   const Moments m = ImageMoments(desired, k);
   if (!(m(0, 0) > 0)) throw MathError("the desired image has no intensity (m00 = 0)");
   area_star_ = m(0, 0);
   alpha_reference_.reset();
-  alpha_effective_ = config_.alpha;
+  const std::string mode = FieldVisitor::NameOf(p_.alpha, AlphaModeNames());
+  alpha_effective_ = mode;
   warnings_.clear();
-  if (config_.alpha != "half_turn") {
+  if (p_.alpha != AlphaMode::kHalfTurn) {
     const AlphaReference ref = MakeAlphaReference(
         Jets(m, plane, zstar_, area_star_),
-        config_.alpha == "full_turn_visp" ? AlphaThreshold::kVisp : AlphaThreshold::kScaled);
+        p_.alpha == AlphaMode::kFullTurnVisp ? AlphaThreshold::kVisp : AlphaThreshold::kScaled);
     // A reference without a sign cannot pick a branch: alpha stays half turn for this run, its
     // error wrapped modulo pi (docs/alpha_full_turn.md, "A reference without a sign").
     if (ref.CanPickBranch()) {
       alpha_reference_ = ref;
     } else if (alpha_index_ >= 0) {
       alpha_effective_ = "half_turn";
-      warnings_.push_back("servo.alpha: " + config_.alpha +
+      warnings_.push_back("servo.moments.alpha: " + mode +
                           ": the taught image's third-order moments are all below the sign "
                           "threshold, so alpha cannot tell a half turn (a centrally symmetric "
                           "target; with full_turn_visp's absolute threshold also a small or dim "
@@ -117,15 +124,15 @@ ServoCommand MomentFeatureLaw::Step(const ServoFrame& f) {
   // dark-background mask").
   GrayImage dark, scaled;
   const GrayImage* image = f.image;
-  if (config_.intensity_compensation) {
+  if (p_.intensity_compensation) {
     const double p90 = TargetPercentile90(*image);
     if (p90 > 0 && p90_star_ > 0) {
       scaled = *image * static_cast<float>(p90_star_ / p90);
       image = &scaled;
     }
   }
-  if (config_.black_level > 0) {
-    dark = MaskDarkBackground(*image, config_.black_level);
+  if (p_.black_level > 0) {
+    dark = MaskDarkBackground(*image, p_.black_level);
     image = &dark;
   }
   const Moments m = ImageMoments(*image, f.k);
@@ -137,7 +144,7 @@ ServoCommand MomentFeatureLaw::Step(const ServoFrame& f) {
                   std::to_string(config_.lost_m00_fraction) + " m00*";
     return out;
   }
-  const bool need_current = interaction_ != Interaction::kDesired;
+  const bool need_current = config_.interaction != Interaction::kDesired;
   const Plane plane = need_current && f.true_plane ? *f.true_plane : Plane{0, 0, 1 / zstar_};
   const FeatureInput in = Input(m, plane);
   const FeatureVector s = StackFeatures(config_.features, in);
@@ -159,8 +166,8 @@ ServoCommand MomentFeatureLaw::Step(const ServoFrame& f) {
         t.turned[3];
   }
   Eigen::MatrixXd L = s_star_.L;
-  if (interaction_ == Interaction::kCurrent) L = s.L;
-  if (interaction_ == Interaction::kMean) L = 0.5 * (s.L + s_star_.L);
+  if (config_.interaction == Interaction::kCurrent) L = s.L;
+  if (config_.interaction == Interaction::kMean) L = 0.5 * (s.L + s_star_.L);
   if (!out.e.allFinite() || !L.allFinite()) {
     out.status = LawStatus::kNonFinite;
     out.message = "non-finite features or interaction matrix";

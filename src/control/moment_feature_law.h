@@ -14,6 +14,27 @@
 
 namespace pmvs {
 
+class FieldVisitor;
+
+// Alpha over the full circle with signs judged on dimensionless moments (full_turn), or on ViSP
+// 3.5's absolute threshold (full_turn_visp), or on a half turn as the paper's eq. (31) gives it
+// (half_turn); docs/alpha_full_turn.md.
+enum class AlphaMode { kFullTurn, kFullTurnVisp, kHalfTurn };
+const std::vector<std::pair<std::string, AlphaMode>>& AlphaModeNames();
+
+// servo.moments: the moment laws' own keys (moments, weighted_moments and the hybrid law's moment
+// phase read them; scenarios/README.md).
+struct MomentParams {
+  AlphaMode alpha = AlphaMode::kFullTurn;
+  // Estimate a global intensity gain between the desired and current images (ratio of the 90th
+  // percentiles of the non-background pixels) and divide it out before the moments.
+  bool intensity_compensation = false;
+  // Pixels whose 5 x 5 mean is at most black_level gray levels are background and set to 0 before
+  // the moments, in I* and I alike (core/dark_background.h). 0 = off.
+  double black_level = 0.0;
+};
+void Fields(FieldVisitor& v, MomentParams& p);
+
 class MomentFeatureLaw : public ServoLaw {
  public:
   explicit MomentFeatureLaw(const ServoConfig& c);
@@ -37,11 +58,9 @@ class MomentFeatureLaw : public ServoLaw {
   double area_star() const { return area_star_; }
 
  private:
-  enum class Interaction { kDesired, kCurrent, kMean };
-
   ServoConfig config_;
+  MomentParams p_;
   std::array<bool, 6> mask_;
-  Interaction interaction_ = Interaction::kDesired;
   // Builds the features' input with the law's taught state (full-turn alpha's reference).
   FeatureInput Input(const Moments& m, const Plane& plane) const;
 
@@ -49,13 +68,13 @@ class MomentFeatureLaw : public ServoLaw {
   int alpha_index_ = -1;            // alpha's row in s, or -1
   double last_alpha_error_ = NAN;   // e_alpha of the previous frame (NaN before the first)
   std::optional<AlphaReference> alpha_reference_;  // full-turn alpha: of the taught image
-  // The alpha rule in use: servo.alpha, or half_turn when the taught image cannot pick a branch.
+  // The alpha rule in use: servo.moments.alpha, or half_turn when the taught image cannot pick a branch.
   std::string alpha_effective_;
   std::vector<std::string> warnings_;
   FeatureVector s_star_;
 };
 
-// servo.intensity_compensation: the 90th percentile of the pixels brighter than the background
+// servo.moments.intensity_compensation: the 90th percentile of the pixels brighter than the background
 // (> 8 gray levels), a robust measure of the target's brightness; 0 when there are none.
 double TargetPercentile90(const GrayImage& I);
 

@@ -25,6 +25,10 @@ class MomentsLaw : public MomentFeatureLaw {
 
 }  // namespace
 
+std::unique_ptr<LawParams> MomentsLawParams() {
+  return std::make_unique<LawParamsOf<MomentParams>>();
+}
+
 std::unique_ptr<ServoLaw> MakeMomentsLaw(const ServoConfig& config) {
   return std::make_unique<MomentsLaw>(config);
 }

@@ -154,21 +154,21 @@ class PgmLaw : public ServoLaw {
   // recomputed when lambda moved by jacobian_refresh of itself or the grid changed) or at the
   // current one (every frame).
   void UpdateJacobian(const ServoFrame& f, const MixtureGrid& grid) {
-    const std::string& mode = config_.interaction;
+    const Interaction mode = config_.interaction;
     const bool stale = jacobian_lambda_ < 0 || grid.step != jacobian_step_ ||
                        std::abs(lambda_ - jacobian_lambda_) > p_.jacobian_refresh * jacobian_lambda_;
-    if (mode != "current" && stale) {
+    if (mode != Interaction::kCurrent && stale) {
       desired_jet_ = ComputeMixtureJet(desired_, k_, plane_, lambda_, grid, ws_);
       jacobian_lambda_ = lambda_;
       jacobian_step_ = grid.step;
       ++refreshes_;
     }
-    if (mode == "desired" && !stale) return;
+    if (mode == Interaction::kDesired && !stale) return;
     MixtureJet jet = desired_jet_;
-    if (mode != "desired") {
+    if (mode != Interaction::kDesired) {
       const Plane plane = f.true_plane ? *f.true_plane : plane_;
       const MixtureJet cur = ComputeMixtureJet(*f.image, f.k, plane, lambda_, grid, ws_);
-      if (mode == "current") {
+      if (mode == Interaction::kCurrent) {
         jet = cur;
       } else {
         jet.L = 0.5 * (jet.L + cur.L);

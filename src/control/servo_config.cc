@@ -24,8 +24,22 @@ void Fields(FieldVisitor& v, AdaptiveGainConfig& g) {
           "must be at least at_infinity (" + std::to_string(g.at_infinity) + ")");
 }
 
+const std::vector<std::pair<std::string, BorderPolicy>>& BorderPolicyNames() {
+  static const std::vector<std::pair<std::string, BorderPolicy>> names = {
+      {"warn", BorderPolicy::kWarn}, {"stop", BorderPolicy::kStop}};
+  return names;
+}
+
+const std::vector<std::pair<std::string, Interaction>>& InteractionNames() {
+  static const std::vector<std::pair<std::string, Interaction>> names = {
+      {"desired", Interaction::kDesired},
+      {"current", Interaction::kCurrent},
+      {"mean", Interaction::kMean}};
+  return names;
+}
+
 void Fields(FieldVisitor& v, BorderConfig& b) {
-  v.OneOf("policy", b.policy, {"warn", "stop"});
+  v.Enum("policy", b.policy, BorderPolicyNames());
   v.Int("margin_px", b.margin_px, 0, INT_MAX);
 }
 
@@ -51,7 +65,7 @@ void Fields(FieldVisitor& v, ServoConfig& s) {
   v.NameList("dof", s.dof, kDof);
   v.Double("gain", s.gain, Positive());
   v.Struct("adaptive_gain", s.adaptive_gain);
-  v.OneOf("interaction", s.interaction, {"desired", "current", "mean"});
+  v.Enum("interaction", s.interaction, InteractionNames());
   v.Int("max_iterations", s.max_iterations, 1, INT_MAX);
   v.Double("tolerance", s.tolerance, Positive());
   v.Double("still_velocity", s.still_velocity, Positive());
@@ -59,10 +73,6 @@ void Fields(FieldVisitor& v, ServoConfig& s) {
   v.Double("lost_m00_fraction", s.lost_m00_fraction,
            Range{0, 1, true, true, "must be a number in (0, 1)"});
   v.Struct("stop", s.stop);
-  v.OneOf("alpha", s.alpha, {"half_turn", "full_turn", "full_turn_visp"});
-  v.Bool("intensity_compensation", s.intensity_compensation);
-  v.Double("black_level", s.black_level,
-           Range{0, 255, false, true, "must be a number of gray levels in [0, 255)"});
   s.law_params.Describe(v);
 }
 

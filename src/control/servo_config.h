@@ -22,10 +22,19 @@ struct AdaptiveGainConfig {
   double slope_at_zero = 1.666;
 };
 
+// When the target touches the image border: warn (log.csv's border_touch) or stop the run.
+enum class BorderPolicy { kWarn, kStop };
+const std::vector<std::pair<std::string, BorderPolicy>>& BorderPolicyNames();
+
 struct BorderConfig {
-  std::string policy = "warn";  // "warn" or "stop" when the target touches the image border
+  BorderPolicy policy = BorderPolicy::kWarn;
   int margin_px = 2;
 };
+
+// Which interaction matrix a law uses: at the desired pose (the paper's L_s*), at the current one
+// (with the simulator's true plane), or the mean of the two.
+enum class Interaction { kDesired, kCurrent, kMean };
+const std::vector<std::pair<std::string, Interaction>>& InteractionNames();
 
 // When the run loop stops a run (src/loop/stop_policy.h; docs/stop_rules.md). Each rule is
 // evidence that the run has ended: arrived (tolerance, settled), cannot see the target (lost,
@@ -67,24 +76,13 @@ struct ServoConfig {
   std::vector<std::string> dof = {"vx", "vy", "vz", "wx", "wy", "wz"};
   double gain = 0.5;  // lambda
   AdaptiveGainConfig adaptive_gain;
-  std::string interaction = "desired";  // L at "desired", "current", or "mean" of the two
+  Interaction interaction = Interaction::kDesired;
   int max_iterations = 1500;
   double tolerance = 1e-6;       // converged when |s - s*| < tolerance
   double still_velocity = 1e-4;  // |v| below which the camera counts as nearly still
   BorderConfig border;
   double lost_m00_fraction = 0.2;  // target lost when m00 < fraction * m00*
   StopConfig stop;
-  // Moment laws: alpha on (-pi, pi] with errors modulo 2 pi (full_turn: the branch picked from
-  // the third-order moments against the taught image's, ViSP's rule judged on dimensionless
-  // moments; full_turn_visp: ViSP 3.5's fixed threshold), or on (-pi/2, pi/2] with errors modulo
-  // pi (half_turn, the paper's eq. 31; docs/alpha_full_turn.md).
-  std::string alpha = "full_turn";
-  // Moments law: estimate a global intensity gain between the desired and current images (ratio of
-  // the 90th percentiles of the non-background pixels) and divide it out before the moments.
-  bool intensity_compensation = false;
-  // Moment laws: pixels whose 5 x 5 mean is at most black_level gray levels are background and set
-  // to 0 before the moments, in I* and I alike (core/dark_background.h). 0 = off.
-  double black_level = 0.0;
   // The laws' own blocks, servo.<key> (law_list.inc): read with law_params.Get<TheirStruct>().
   LawParamsSet law_params;
 };

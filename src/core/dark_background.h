@@ -1,4 +1,4 @@
-// servo.black_level: keep a noisy dark background out of the moments. Moments weight every pixel by
+// servo.moments.black_level: keep a noisy dark background out of the moments. Moments weight every pixel by
 // x^p y^q (eq. 1), so sensor noise on the black background around the target, far from the image
 // centre, dominates the third-order invariants sx, sy and alpha. Each pixel is multiplied by
 // w = clamp((m - b) / b, 0, 1), with m the mean of its 5 x 5 neighbourhood and b = `level`:

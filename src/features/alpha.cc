@@ -10,7 +10,7 @@
 // other branch, alpha +- pi. Alpha then lies on (-pi, pi], errors modulo 2 pi. The added pi is a
 // constant, so L_alpha is the same on both branches. The threshold is judged on dimensionless
 // moments mu_pq / (m00 sigma^3), which neither brightness nor the target's size in the image
-// change (docs/alpha_full_turn.md, "The threshold"), or, for servo.alpha: full_turn_visp, on the
+// change (docs/alpha_full_turn.md, "The threshold"), or, for servo.moments.alpha: full_turn_visp, on the
 // moments themselves against ViSP's fixed 1e-6.
 #include <cmath>
 

@@ -18,7 +18,7 @@ namespace pmvs {
 // How full-turn alpha decides that a third-order moment carries a sign (docs/alpha_full_turn.md,
 // "The threshold"): on the dimensionless moments mu_pq / (m00 sigma^3), sigma^2 = (mu20 + mu02) /
 // m00, which do not change when the image brightens or grows (kScaled), or on the moments
-// themselves against ViSP 3.5's fixed 1e-6 (kVisp, servo.alpha: full_turn_visp).
+// themselves against ViSP 3.5's fixed 1e-6 (kVisp, servo.moments.alpha: full_turn_visp).
 enum class AlphaThreshold { kScaled, kVisp };
 
 // What full-turn alpha keeps of the taught image: its half-turn alpha and its third-order centred

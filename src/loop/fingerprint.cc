@@ -72,7 +72,7 @@ struct ScratchFolder {
 const std::vector<std::string> kRaycastRun = {
     "robot.model=raycast",       "texture=textures/natural.png",
     "camera.width=160",          "camera.height=120",
-    "servo.alpha=full_turn",     "servo.luminance.gain=30",
+    "servo.moments.alpha=full_turn",     "servo.luminance.gain=30",
     "servo.max_iterations=150",  "initial.translation_m=[0.03,-0.02,0.05]",
     "initial.rotation_deg=[6,-5,11]", "output.frame_every=0"};
 
@@ -195,7 +195,7 @@ nlohmann::json BehaviourFingerprint() {
        "perturbations.exposure={gain: 1.1, offset: 2}",
        "perturbations.calibration={fx_scale: 1.02, cx_offset_px: 1.5, zstar_scale: 1.05, "
        "hand_eye_rotation_deg: [0.5, 0, 0.5]}",
-       "perturbations.robot={control_rate_hz: 15}", "servo.black_level=6"},
+       "perturbations.robot={control_rate_hz: 15}", "servo.moments.black_level=6"},
       tmp.path + "/sensor");
   for (const RobotModelInfo& robot : RobotModelRegistry()) {
     entries["robot:" + robot.name] = RobotHash(robot);

@@ -180,12 +180,11 @@ nlohmann::json Summarize(Run& r, StopVerdict verdict, int iterations) {
   s["final_feature_error"] = std::vector<double>(cmd.e.data(), cmd.e.data() + cmd.e.size());
   s["feature_names"] = r.law->FeatureNames();
   s["law"] = r.sc.servo.law;
-  s["alpha"] = r.sc.servo.alpha;
   s["law_details"] = r.law->Summary();
   s["robot_model"] = r.sc.robot.model;
   s["twist_tracking"] = r.recorder.TrackingJson();
   s["border_touch_frames"] = r.recorder.border_frames();
-  s["interaction_uses_true_plane"] = r.sc.servo.interaction != "desired";
+  s["interaction_uses_true_plane"] = r.sc.servo.interaction != Interaction::kDesired;
   s["timing"] = r.recorder.TimingJson();
   const Intrinsics& k = w.intrinsics();
   s["intrinsics"] = {{"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx}, {"cy", k.cy}};

@@ -108,7 +108,7 @@ std::optional<StopVerdict> StopPolicy::Check(const FrameFacts& f) {
     case LawStatus::kOk: break;
   }
   if (!cmd.v.allFinite()) return stop(RunStatus::kNonFinite, "law", "non-finite camera twist");
-  if (f.border_touch && servo_.border.policy == "stop") {
+  if (f.border_touch && servo_.border.policy == BorderPolicy::kStop) {
     return stop(RunStatus::kBorder, "border",
                 "the target touches the image border (constant-border assumption broken)");
   }

@@ -1,6 +1,7 @@
 // Strict parsing of a scenario's YAML text into a Scenario: the schema (Fields, scenario_fields.cc)
 // read by the strict YAML reader, so every key is known, typed and range-checked, and referenced
 // files exist, before a run starts (scenarios/README.md).
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -55,6 +56,23 @@ std::string ResolveFile(MapReader& r, const std::string& key, const std::string&
   Fail(r.ctx(), r.PathOf(key), node, msg);
 }
 
+// The moment laws' keys that moved from servo into servo.moments: read as their new keys for this
+// release, with a one-line deprecation warning on stderr (scenarios/README.md, "servo").
+void MoveDeprecatedMomentKeys(YAML::Node root, const std::string& source) {
+  YAML::Node servo = root["servo"];
+  if (!servo || !servo.IsMap()) return;
+  for (const char* key : {"alpha", "black_level", "intensity_compensation"}) {
+    if (!servo[key]) continue;
+    if (!servo["moments"] || !servo["moments"].IsMap()) servo["moments"] = YAML::Node(YAML::NodeType::Map);
+    if (!servo["moments"][key]) servo["moments"][key] = servo[key];
+    servo.remove(key);
+    std::fprintf(stderr,
+                 "pmvs: warning: %s: servo.%s is deprecated, read as servo.moments.%s (the old "
+                 "key goes in the next release)\n",
+                 source.c_str(), key, key);
+  }
+}
+
 Scenario ParseTree(YAML::Node root, const std::string& source, const fs::path& scenario_dir,
                    const std::vector<std::string>& sets) {
   Context ctx{source, {}};
@@ -62,6 +80,7 @@ Scenario ParseTree(YAML::Node root, const std::string& source, const fs::path& s
   if (!root.IsMap())
     Fail(ctx, "", root, "a scenario must be a YAML map, got " + strict_yaml::Describe(root));
   strict_yaml::ApplyOverrides(root, sets, &ctx);
+  MoveDeprecatedMomentKeys(root, source);
 
   Scenario s;
   s.source = source;

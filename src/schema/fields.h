@@ -19,6 +19,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "io/value_range.h"
@@ -123,6 +124,29 @@ class FieldVisitor {
           if (i == list.size()) list.emplace_back();
           item(sub, list[i], i);
         });
+  }
+  // A closed set of names read into an enum once (no string is compared where it is used):
+  // `names` pairs each name with its value; readers check the name, writers write it.
+  template <class E>
+  void Enum(const std::string& key, E& v, const std::vector<std::pair<std::string, E>>& names) {
+    std::string text;
+    std::vector<std::string> allowed;
+    for (const auto& [name, value] : names) {
+      allowed.push_back(name);
+      if (value == v) text = name;
+    }
+    OneOf(key, text, allowed);
+    for (const auto& [name, value] : names) {
+      if (name == text) v = value;
+    }
+  }
+  // The name of an enum value in `names` ("" when absent).
+  template <class E>
+  static std::string NameOf(E v, const std::vector<std::pair<std::string, E>>& names) {
+    for (const auto& [name, value] : names) {
+      if (value == v) return name;
+    }
+    return "";
   }
   // A nested struct, described by its own Fields(visitor, T&) (found by argument-dependent
   // lookup, so it must be declared in T's namespace).

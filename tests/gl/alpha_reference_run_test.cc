@@ -19,7 +19,7 @@ namespace {
 
 std::vector<std::string> Sets(double target_m, const std::string& alpha) {
   return {"texture=textures/natural.png", "camera.width=320", "camera.height=240",
-          "robot.model=free_camera", "servo.alpha=" + alpha,
+          "robot.model=free_camera", "servo.moments.alpha=" + alpha,
           "target.size_m=" + std::to_string(target_m), "desired.rotation_deg=102",
           "initial.translation_m=[0,0,0]", "initial.rotation_deg=[0,0,20]",
           "servo.max_iterations=900", "output.frame_every=0"};

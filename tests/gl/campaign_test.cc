@@ -183,8 +183,8 @@ TEST(CampaignAttribution, ACounterfactualOnTheFreeCameraProvesTheCause) {
          "set: [texture=textures/natural.png, camera.width=160, camera.height=120]\n"
          "sampler: {kind: list, poses: [[0, 0, 0, 0, 0, -150], [0, 0, 0, 0, 0, -100]]}\n"
          "laws: [moments]\n"
-         "variants: [{name: full, set: [servo.alpha=full_turn]},\n"
-         "           {name: half, set: [servo.alpha=half_turn]}]\n"
+         "variants: [{name: full, set: [servo.moments.alpha=full_turn]},\n"
+         "           {name: half, set: [servo.moments.alpha=half_turn]}]\n"
          "attribution: counterfactual\n"
          "max_iterations: 1500\n";
   ASSERT_EQ(Sh(kPmvs + " campaign " + d + "/cf.yaml --out " + d + "/out --jobs 2 --quiet --no-plot > " +

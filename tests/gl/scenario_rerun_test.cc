@@ -28,7 +28,7 @@ servo:
   hybrid: {switch_feature_error: 0.45}
   luminance: {border_px: 6, mu_initial: 0.02, switch_iteration: 20, gain: 2}
   border: {margin_px: 1}
-  black_level: 3
+  moments: {black_level: 3}
 physics: {timestep: 0.004}
 robot: {joint_velocity_limit: 0.8, damping: 0.002}
 perturbations:

@@ -1,4 +1,4 @@
-// Full-turn alpha (servo.alpha: full_turn, docs/alpha_full_turn.md) on warped images of an
+// Full-turn alpha (servo.moments.alpha: full_turn, docs/alpha_full_turn.md) on warped images of an
 // asymmetric smooth texture (core/plane_warp.h, no MuJoCo): it follows a rotation about the optical
 // axis over the whole circle, where the half-turn alpha of eq. (31) folds it into (-90, 90] deg,
 // and its interaction row is the half-turn one, checked against finite differences on both

@@ -1,4 +1,4 @@
-// core/dark_background.h (servo.black_level): the weight w = clamp((m - b) / b, 0, 1) with m the
+// core/dark_background.h (servo.moments.black_level): the weight w = clamp((m - b) / b, 0, 1) with m the
 // 5 x 5 neighbourhood mean, against a brute-force mean; a noisy black background is removed while
 // the target's pixels, noise included, are kept exactly.
 #include <algorithm>

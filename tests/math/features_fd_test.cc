@@ -4,7 +4,7 @@
 // column's norm for the paper's six features (measured worst 2.1e-4, alpha; a defect the size of
 // ViSP's xn row at tilted poses, 0.3-0.45 %, fails it) and 0.5 % for the others (py: 1.0e-3),
 // for each of the 6 DOF, at a parallel and two tilted poses. With the dark-background
-// mask (servo.black_level = 8, core/dark_background.h) the mask is not exactly carried by the
+// mask (servo.moments.black_level = 8, core/dark_background.h) the mask is not exactly carried by the
 // image motion (its 5 x 5 mean is taken in the image), so L holds less tightly: within 5 % for the
 // paper's six features (measured worst 2.9 %, sy), 20 % for the others (px, py: 10.5 %).
 #include <gtest/gtest.h>

@@ -67,7 +67,7 @@ TEST_P(VispReference, PmvsFreeCameraMatchesViSPsVerdictAndSpeed) {
   const Scenario s = LoadDefaultScenario(
       {"texture=textures/natural.png", "camera.width=320", "camera.height=240",
        "camera.rate_hz=25", "robot.model=free_camera", "robot.max_linear_speed=1",
-       "robot.max_angular_speed=1.5707963", "servo.alpha=full_turn",
+       "robot.max_angular_speed=1.5707963", "servo.moments.alpha=full_turn",
        "initial.translation_m=" + vec(p.dT), "initial.rotation_deg=" + vec(p.dR)});
   const test::RunOutcome r = test::RunQuiet(s, "visp_ref");
   const int pmvs_1e3 = FirstBelow(r.dir + "/log.csv", 1e-3);

@@ -3,7 +3,7 @@
 //   a global lighting gain k between teach and run moves the converged camera along the optical
 //   axis only, to sqrt(k) Z* (m00 scales by k and by 1/Z^2; xg, yg and the normalised invariants do
 //   not change); occluders that leave the view before convergence leave the final error unchanged;
-//   noise of 5 gray levels still converges to within 2 mm (with servo.black_level, the dark-background
+//   noise of 5 gray levels still converges to within 2 mm (with servo.moments.black_level, the dark-background
 //   mask).
 #include <gtest/gtest.h>
 
@@ -260,7 +260,7 @@ double Rms(const std::vector<double>& x, size_t from) {
 
 // Noise of sigma = 5 gray levels, 320 x 240, lambda = 1. The plain moments law does not settle:
 // the black background's noise enters every moment weighted by x^p y^q and dominates sx, sy and
-// alpha (about 20 mm of error). With the dark-background mask (servo.black_level = 8,
+// alpha (about 20 mm of error). With the dark-background mask (servo.moments.black_level = 8,
 // core/dark_background.h) the camera converges and stays within 2 mm for the whole second half of
 // the run. It never reaches the 1e-6 feature tolerance (noise): with the default stop rules it
 // ends settled; to see the whole second half, the settle and no-progress rules are off here.

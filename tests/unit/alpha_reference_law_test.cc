@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "control/moment_feature_law.h"
 #include "control/servo_law.h"
 #include "core/plane_warp.h"
 #include "core/pose.h"
@@ -47,7 +48,9 @@ GrayImage View(const GrayImage& texture, double rz_deg) {
 double AlphaError(const std::string& alpha, const GrayImage& texture, double rz0_deg,
                   double turn_deg, std::unique_ptr<ServoLaw>* law_out = nullptr) {
   ServoConfig c;
-  c.alpha = alpha;
+  for (const auto& [name, mode] : AlphaModeNames()) {
+    if (name == alpha) c.law_params.Mutable<MomentParams>().alpha = mode;
+  }
   std::unique_ptr<ServoLaw> law = MakeServoLaw(c);
   law->Teach(View(texture, rz0_deg), kK, Plane{0, 0, 1 / kZstar});
   const GrayImage now = View(texture, rz0_deg + turn_deg);
@@ -63,7 +66,7 @@ double AlphaError(const std::string& alpha, const GrayImage& texture, double rz0
 // alpha* of the view taught at rz0_deg.
 double TaughtAlphaDeg(const GrayImage& texture, double rz0_deg) {
   ServoConfig c;
-  c.alpha = "half_turn";
+  c.law_params.Mutable<MomentParams>().alpha = AlphaMode::kHalfTurn;
   std::unique_ptr<ServoLaw> law = MakeServoLaw(c);
   const GrayImage taught = View(texture, rz0_deg);
   law->Teach(taught, kK, Plane{0, 0, 1 / kZstar});

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "control/moment_feature_law.h"
 #include "control/servo_law.h"
 #include "core/plane_warp.h"
 #include "core/pose.h"
@@ -39,7 +40,9 @@ struct Stepper {
   explicit Stepper(const std::string& alpha) {
     texture = test::SmoothTexture(256);
     config.law = "moments";
-    config.alpha = alpha;
+    for (const auto& [name, mode] : AlphaModeNames()) {
+      if (name == alpha) config.law_params.Mutable<MomentParams>().alpha = mode;
+    }
     law = MakeServoLaw(config);
     const Eigen::Isometry3d desired = TargetPose({0, 0, kZstar}, kRzStar);
     law->Teach(Render(texture, desired), kK, PlaneFromPose(desired));

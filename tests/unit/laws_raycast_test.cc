@@ -19,7 +19,7 @@ namespace {
 Scenario Raycast(const std::vector<std::string>& more) {
   std::vector<std::string> sets = {"robot.model=raycast", "texture=textures/natural.png",
                                    "camera.width=160", "camera.height=120",
-                                   "servo.alpha=full_turn", "output.frame_every=0"};
+                                   "servo.moments.alpha=full_turn", "output.frame_every=0"};
   sets.insert(sets.end(), more.begin(), more.end());
   return LoadDefaultScenario(sets);
 }
@@ -100,7 +100,7 @@ TEST(LawsRaycastStatus, WorldPerturbationsAreRefusedAndSensorOnesRun) {
     EXPECT_NE(std::string(e.what()).find("perturbations.occluders"), std::string::npos) << e.what();
   }
   const test::RunOutcome o = test::RunQuiet(
-      Raycast({"perturbations.sensor={noise_sigma: 2, seed: 3}", "servo.black_level=4",
+      Raycast({"perturbations.sensor={noise_sigma: 2, seed: 3}", "servo.moments.black_level=4",
                "servo.max_iterations=600", "initial.translation_m=[0.01,-0.008,0.02]",
                "initial.rotation_deg=[1.5,-1,3]"}),
       "raycast_noise");

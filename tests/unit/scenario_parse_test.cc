@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "control/moment_feature_law.h"
 #include "core/error.h"
 #include "scenario/scenario.h"
 #include "test_support.h"
@@ -77,7 +78,7 @@ TEST(ScenarioParseTest, EmptyTextGivesDefaults) {
   Scenario s = ParseScenario("", "my_run.yaml");
   EXPECT_EQ(s.name, "my_run");
   EXPECT_DOUBLE_EQ(s.servo.gain, 0.5);
-  EXPECT_EQ(s.servo.interaction, "desired");
+  EXPECT_EQ(s.servo.interaction, Interaction::kDesired);
   EXPECT_EQ(s.camera.height, 480);
   EXPECT_DOUBLE_EQ(s.robot.joint_velocity_limit[3], 1.0);
   EXPECT_TRUE(s.perturbations.lighting.empty());
@@ -249,9 +250,34 @@ TEST(ScenarioParseTest, YamlRoundTrip) {
                    {"perturbations.sensor.noise_sigma=0.1",
                     "perturbations.lighting=[{light: all, start_s: 1, diffuse: [0.7, 0.8, 0.9]}]",
                     "description=\"with: colons, and \\\"quotes\\\"\"", "servo.luminance.gain=3",
-                    "servo.black_level=8"});
+                    "servo.moments.black_level=8"});
   Scenario back = ParseScenario(ToYaml(s), "roundtrip.yaml");
   EXPECT_EQ(ToJson(back), ToJson(s)) << ToYaml(s);
+}
+
+// The moment laws' keys moved into servo.moments; the old spellings still read, with a warning
+// (scenarios/README.md, "servo").
+TEST(ScenarioParseTest, DeprecatedMomentKeysReadIntoTheMomentsBlock) {
+  testing::internal::CaptureStderr();
+  const Scenario old_keys = ParseScenario(
+      "servo: {alpha: half_turn, black_level: 7, intensity_compensation: true}\n", "old.yaml");
+  const std::string warnings = testing::internal::GetCapturedStderr();
+  const Scenario new_keys = ParseScenario(
+      "servo: {moments: {alpha: half_turn, black_level: 7, intensity_compensation: true}}\n",
+      "old.yaml");
+  EXPECT_EQ(ToJson(old_keys), ToJson(new_keys));
+  const MomentParams& p = old_keys.servo.law_params.Get<MomentParams>();
+  EXPECT_EQ(p.alpha, AlphaMode::kHalfTurn);
+  EXPECT_DOUBLE_EQ(p.black_level, 7);
+  EXPECT_TRUE(p.intensity_compensation);
+  EXPECT_NE(warnings.find("old.yaml: servo.alpha is deprecated, read as servo.moments.alpha"),
+            std::string::npos) << warnings;
+  EXPECT_NE(warnings.find("servo.black_level is deprecated"), std::string::npos);
+  // The defaults, without the block: full-turn alpha, no mask, no compensation.
+  const MomentParams& d = ParseScenario("", "d.yaml").servo.law_params.Get<MomentParams>();
+  EXPECT_EQ(d.alpha, AlphaMode::kFullTurn);
+  EXPECT_DOUBLE_EQ(d.black_level, 0);
+  EXPECT_FALSE(d.intensity_compensation);
 }
 
 }  // namespace
