@@ -32,4 +32,5 @@ PYBIND11_MODULE(pmvs, m) {
   BindRun(m);
   BindLaws(m);
   BindCampaign(m);
+  BindSession(m);
 }

@@ -2,7 +2,10 @@
 // processes of the pmvs executable beside the module, as `pmvs campaign --jobs N` does. A law
 // registered from Python exists only in this process, so a campaign that names one runs its runs
 // here, one at a time (CampaignOptions::run_here), and jobs > 1 is refused with a ValueError.
+#include <set>
+
 #include "campaign/campaign_config.h"
+#include "campaign/campaign_plan.h"
 #include "campaign/campaign_runner.h"
 #include "control/servo_law.h"
 #include "core/error.h"
@@ -20,16 +23,14 @@ struct PyCampaignResult {
   int exit_code = 0;
 };
 
-// The first Python law a campaign's runs name (its laws, or a variant's servo.law), or "".
+// The first Python law that a campaign's runs use, or "": the law of each law x variant's
+// resolved scenario (the base, the campaign's and the variant's sets), however it was named.
 std::string PythonLawOf(const campaign::CampaignConfig& c) {
-  for (const std::string& law : c.laws) {
+  std::set<std::pair<int, int>> seen;
+  for (const campaign::RunSpec& r : campaign::PlanRuns(c)) {
+    if (!seen.insert({r.law, r.variant}).second) continue;
+    const std::string law = LoadScenario(c.base_path, campaign::RunSets(c, r)).servo.law;
     if (IsRuntimeLaw(law)) return law;
-  }
-  for (const campaign::Variant& v : c.variants) {
-    for (const std::string& s : v.set) {
-      const std::string key = "servo.law=";
-      if (s.rfind(key, 0) == 0 && IsRuntimeLaw(s.substr(key.size()))) return s.substr(key.size());
-    }
   }
   return "";
 }

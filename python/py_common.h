@@ -14,6 +14,7 @@
 
 #include "core/image.h"
 #include "core/intrinsics.h"
+#include "io/csv_log.h"
 #include "scenario/scenario.h"
 
 namespace pmvs::python {
@@ -77,5 +78,14 @@ void BindMath(py::module_& m);      // py_math.cc: Intrinsics, moments, features
 void BindRun(py::module_& m);       // py_run.cc: render, run
 void BindLaws(py::module_& m);      // py_law.cc: ServoLaw, Frame, Command, register_law
 void BindCampaign(py::module_& m);  // py_campaign.cc: campaign
+void BindSession(py::module_& m);   // py_session.cc: Session
+
+// log.csv's columns (RunResult::log) as {column: numpy array}: float64, or str for text columns.
+py::dict LogArrays(const std::vector<CsvLog::TableColumn>& table);
+
+// Intrinsics from a pmvs.Intrinsics, or from the keyword shorthand fx=, fy=, cx=, cy= (all four);
+// `what` names the call in the error.
+Intrinsics IntrinsicsArg(const py::object& k, const py::object& fx, const py::object& fy,
+                         const py::object& cx, const py::object& cy, const std::string& what);
 
 }  // namespace pmvs::python

@@ -24,9 +24,10 @@ double Area(const Moments& m, const std::string& what) {
   return m(0, 0);
 }
 
-py::dict MomentsDict(const py::object& array, double fx, double fy, double cx, double cy,
-                     int order) {
-  const Intrinsics k{fx, fy, cx, cy};
+py::dict MomentsDict(const py::object& array, const py::object& k_arg, int order,
+                     const py::object& fx, const py::object& fy, const py::object& cx,
+                     const py::object& cy) {
+  const Intrinsics k = IntrinsicsArg(k_arg, fx, fy, cx, cy, "pmvs.moments");
   ValidateIntrinsics(k);
   const ImageArg image = ToImage(array, "image");
   const Moments m = MomentsOf(image, k, order);
@@ -36,9 +37,12 @@ py::dict MomentsDict(const py::object& array, double fx, double fy, double cx, d
   return out;
 }
 
-py::tuple Features(const py::object& array, const Intrinsics& k, const py::object& desired,
+py::tuple Features(const py::object& array, const py::object& k_arg, const py::object& desired,
                    const py::object& zstar_arg, const py::object& plane_arg,
-                   const py::object& names_arg, const py::object& order_arg) {
+                   const py::object& names_arg, const py::object& order_arg,
+                   const py::object& fx, const py::object& fy, const py::object& cx,
+                   const py::object& cy) {
+  const Intrinsics k = IntrinsicsArg(k_arg, fx, fy, cx, cy, "pmvs.features");
   ValidateIntrinsics(k);
   const int order = order_arg.is_none() ? kFeatureMomentOrder : order_arg.cast<int>();
   if (order < kFeatureMomentOrder || order > 12) {
@@ -78,8 +82,10 @@ py::tuple Features(const py::object& array, const Intrinsics& k, const py::objec
                         py::cast(f.names));
 }
 
-py::tuple Luminance(const py::object& array, const Intrinsics& k, const py::object& plane_arg,
-                    int border) {
+py::tuple Luminance(const py::object& array, const py::object& k_arg, const py::object& plane_arg,
+                    int border, const py::object& fx, const py::object& fy, const py::object& cx,
+                    const py::object& cy) {
+  const Intrinsics k = IntrinsicsArg(k_arg, fx, fy, cx, cy, "pmvs.luminance");
   ValidateIntrinsics(k);
   const Plane plane = ToPlane(plane_arg, "plane");
   const LuminanceFeature f = ComputeLuminance(GrayOf(ToImage(array, "image")), k, plane, border);
@@ -89,6 +95,24 @@ py::tuple Luminance(const py::object& array, const Intrinsics& k, const py::obje
 }
 
 }  // namespace
+
+Intrinsics IntrinsicsArg(const py::object& k, const py::object& fx, const py::object& fy,
+                         const py::object& cx, const py::object& cy, const std::string& what) {
+  const bool any = !fx.is_none() || !fy.is_none() || !cx.is_none() || !cy.is_none();
+  if (!k.is_none()) {
+    if (any) throw InputError(what + ": give the intrinsics as k or as fx, fy, cx, cy, not both");
+    if (!py::isinstance<Intrinsics>(k)) {
+      throw InputError(what + ": k must be a pmvs.Intrinsics, got " +
+                       std::string(py::str(k.get_type().attr("__name__"))));
+    }
+    return k.cast<Intrinsics>();
+  }
+  if (fx.is_none() || fy.is_none() || cx.is_none() || cy.is_none()) {
+    throw InputError(what + ": the intrinsics are missing: k=pmvs.Intrinsics(...) or all of "
+                     "fx=, fy=, cx=, cy=");
+  }
+  return Intrinsics{fx.cast<double>(), fy.cast<double>(), cx.cast<double>(), cy.cast<double>()};
+}
 
 void BindMath(py::module_& m) {
   py::class_<Intrinsics>(m, "Intrinsics", "Pinhole intrinsics: x = (u - cx) / fx, y = (v - cy) / fy")
@@ -104,17 +128,22 @@ void BindMath(py::module_& m) {
         return "pmvs.Intrinsics(fx=" + std::to_string(k.fx) + ", fy=" + std::to_string(k.fy) +
                ", cx=" + std::to_string(k.cx) + ", cy=" + std::to_string(k.cy) + ")";
       });
-  m.def("moments", &MomentsDict, py::arg("image"), py::arg("fx"), py::arg("fy"), py::arg("cx"),
-        py::arg("cy"), py::arg("order") = 3,
-        "The raw moments m_pq (eq. 1) for p + q <= order, keyed \"pq\" as `pmvs moments`.");
-  m.def("features", &Features, py::arg("image"), py::arg("k"), py::arg("desired") = py::none(),
-        py::arg("zstar") = py::none(), py::arg("plane") = py::none(),
-        py::arg("names") = py::none(), py::arg("order") = py::none(),
+  const auto none = py::none();
+  m.def("moments", &MomentsDict, py::arg("image"), py::arg("k") = none, py::arg("order") = 3,
+        py::kw_only(), py::arg("fx") = none, py::arg("fy") = none, py::arg("cx") = none,
+        py::arg("cy") = none,
+        "The raw moments m_pq (eq. 1) for p + q <= order, keyed \"pq\" as `pmvs moments`; the "
+        "intrinsics as k=pmvs.Intrinsics or the shorthand fx=, fy=, cx=, cy=.");
+  m.def("features", &Features, py::arg("image"), py::arg("k") = none, py::arg("desired") = none,
+        py::arg("zstar") = none, py::arg("plane") = none, py::arg("names") = none,
+        py::arg("order") = none, py::kw_only(), py::arg("fx") = none, py::arg("fy") = none,
+        py::arg("cx") = none, py::arg("cy") = none,
         "(s, L, names): the moment features (default the paper's six) and their interaction "
         "matrix at plane (default (0, 0, 1/zstar)), as `pmvs moments`; desired is the desired "
         "image or its m00.");
-  m.def("luminance", &Luminance, py::arg("image"), py::arg("k"), py::arg("plane"),
-        py::arg("border") = 10,
+  m.def("luminance", &Luminance, py::arg("image"), py::arg("k") = none, py::arg("plane") = none,
+        py::arg("border") = 10, py::kw_only(), py::arg("fx") = none, py::arg("fy") = none,
+        py::arg("cx") = none, py::arg("cy") = none,
         "(s, L): the pure-luminance feature (intensities in [0, 1]) and its interaction matrix.");
 }
 

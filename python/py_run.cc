@@ -1,8 +1,5 @@
 // pmvs.render and pmvs.run: the scenario pipeline of `pmvs render` and `pmvs run`, in this process
 // (docs/python.md). A run releases the GIL; a Python law takes it back inside each of its calls.
-#include <fstream>
-#include <sstream>
-
 #include "core/error.h"
 #include "io/share_dir.h"
 #include "loop/interrupt.h"
@@ -41,48 +38,26 @@ py::array_t<std::uint8_t> Render(const py::object& scenario, bool initial,
   return a;
 }
 
-// One CSV field list of a log.csv line (the writer quotes only text with a comma or a quote).
-std::vector<std::string> SplitCsv(const std::string& line) {
-  std::vector<std::string> out(1);
-  bool quoted = false;
-  for (size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') out.back() += '"', ++i;
-    else if (c == '"') quoted = !quoted;
-    else if (c == ',' && !quoted) out.emplace_back();
-    else out.back() += c;
-  }
-  return out;
-}
+}  // namespace
 
-// log.csv as {column: numpy array}: float64 columns, or str arrays for law_status and phase.
-py::dict ReadLog(const std::string& path) {
-  std::ifstream in(path);
-  py::dict log;
-  std::string line;
-  if (!in || !std::getline(in, line)) return log;
-  const std::vector<std::string> header = SplitCsv(line);
-  std::vector<std::vector<std::string>> cols(header.size());
-  while (std::getline(in, line)) {
-    const std::vector<std::string> f = SplitCsv(line);
-    for (size_t i = 0; i < header.size(); ++i) cols[i].push_back(i < f.size() ? f[i] : "");
-  }
+// log.csv's columns from the run's in-memory rows: float64 arrays, str arrays for the text columns
+// (law_status, phase).
+py::dict LogArrays(const std::vector<CsvLog::TableColumn>& table) {
   const py::object np = py::module_::import("numpy");
-  for (size_t i = 0; i < header.size(); ++i) {
-    std::vector<double> values;
-    bool numeric = true;
-    for (const std::string& s : cols[i]) {
-      char* end = nullptr;
-      const double x = std::strtod(s.c_str(), &end);
-      numeric = numeric && !s.empty() && *end == '\0';
-      if (!numeric) break;
-      values.push_back(x);
+  py::dict log;
+  for (const CsvLog::TableColumn& c : table) {
+    if (c.text) {
+      log[py::str(c.name)] = np.attr("array")(c.texts, "str");
+    } else {
+      py::array_t<double> a(static_cast<py::ssize_t>(c.numbers.size()));
+      std::copy(c.numbers.begin(), c.numbers.end(), a.mutable_data());
+      log[py::str(c.name)] = a;
     }
-    log[py::str(header[i])] = numeric ? np.attr("array")(values, "float64")
-                                      : np.attr("array")(cols[i], "str");
   }
   return log;
 }
+
+namespace {
 
 PyRunResult Run(const py::object& scenario, const py::object& out,
                 const std::vector<std::string>& sets, bool frames, bool progress) {
@@ -92,6 +67,7 @@ PyRunResult Run(const py::object& scenario, const py::object& out,
   if (!out.is_none()) opt.out_dir = py::module_::import("os").attr("fspath")(out).cast<std::string>();
   opt.progress = progress;
   opt.write_frames = frames;
+  opt.keep_log = true;
   RunResult r;
   {
     const SignalGuard signals;  // Python's SIGINT handler is back afterwards
@@ -100,7 +76,7 @@ PyRunResult Run(const py::object& scenario, const py::object& out,
     r = RunServo(sc, opt);
     ClearInterrupt();
   }
-  return {JsonToPy(r.summary), ReadLog(r.out_dir + "/log.csv"), r.out_dir};
+  return {JsonToPy(r.summary), LogArrays(r.log), r.out_dir};
 }
 
 }  // namespace

@@ -21,7 +21,7 @@ class MomentsLaw(pmvs.ServoLaw):
         self.s_star, L_star, _ = pmvs.features(desired, k, plane=plane, names=self.names)
         self.pinv = np.linalg.pinv(L_star)
         self.zstar = 1 / plane[2]
-        self.area_star = pmvs.moments(desired, k.fx, k.fy, k.cx, k.cy, order=0)["00"]
+        self.area_star = pmvs.moments(desired, k, order=0)["00"]
 
     def step(self, frame):
         s, _, _ = pmvs.features(frame.image, frame.k, desired=self.area_star, zstar=self.zstar,

@@ -39,6 +39,11 @@ class HybridLaw : public ServoLaw {
     if (probe_) probe_->Teach(desired, k, plane);
   }
 
+  // The moments phase's L; the luminance phase logs the moment features but steps on the image.
+  Eigen::MatrixXd InteractionMatrix() const override {
+    return switch_iteration_ < 0 ? moments_->InteractionMatrix() : Eigen::MatrixXd();
+  }
+
   ServoCommand Step(const ServoFrame& f) override {
     ServoCommand m = moments_->Step(f);
     if (switch_iteration_ < 0 && m.status == LawStatus::kOk) {

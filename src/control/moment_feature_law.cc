@@ -84,6 +84,7 @@ void MomentFeatureLaw::Teach(const GrayImage& taught, const Intrinsics& k, const
   const Moments m = ImageMoments(desired, k);
   if (!(m(0, 0) > 0)) throw MathError("the desired image has no intensity (m00 = 0)");
   area_star_ = m(0, 0);
+  visible_star_ = VisibleArea(desired, k, m);
   alpha_reference_.reset();
   const std::string mode = FieldVisitor::NameOf(p_.alpha, AlphaModeNames());
   alpha_effective_ = mode;
@@ -138,9 +139,10 @@ ServoCommand MomentFeatureLaw::Step(const ServoFrame& f) {
   const Moments m = ImageMoments(*image, f.k);
   out.m00 = m(0, 0);
   out.s_star = s_star_.s;
-  if (!(m(0, 0) >= config_.lost_m00_fraction * area_star_)) {
+  const double visible = VisibleArea(*image, f.k, m);
+  if (!(visible >= config_.lost_m00_fraction * visible_star_)) {
     out.status = LawStatus::kTargetLost;
-    out.message = "m00 = " + std::to_string(m(0, 0)) + " < " +
+    out.message = "m00 = " + std::to_string(visible) + " < " +
                   std::to_string(config_.lost_m00_fraction) + " m00*";
     return out;
   }
@@ -173,6 +175,7 @@ ServoCommand MomentFeatureLaw::Step(const ServoFrame& f) {
     out.message = "non-finite features or interaction matrix";
     return out;
   }
+  L_ = L;
   const TwistSolution sol = SolveTwist(L, out.e, mask_, ServoGain(config_, out.error_norm));
   out.condition = sol.condition;
   if (sol.singular) {

@@ -45,6 +45,7 @@ class MomentFeatureLaw : public ServoLaw {
   std::vector<std::string> Warnings() const override { return warnings_; }
   // With full-turn alpha: what decided its branch at each frame (docs/alpha_full_turn.md).
   std::vector<std::string> DiagnosticNames() const override;
+  Eigen::MatrixXd InteractionMatrix() const override { return L_; }
 
  protected:
   // Called once at teach time, before any moments (e.g. to size a weight to the image).
@@ -53,6 +54,11 @@ class MomentFeatureLaw : public ServoLaw {
   virtual FeatureInput Jets(const Moments& m, const Plane& plane, double zstar,
                             double area_star) const = 0;
   virtual std::string Phase() const = 0;
+  // The target's area in view, for the target-lost test (servo.lost_m00_fraction against the
+  // taught image's): m00 of the law's own moments, unless they weight the image.
+  virtual double VisibleArea(const GrayImage& image, const Intrinsics& k, const Moments& m) const {
+    return m(0, 0);
+  }
 
   const ServoConfig& config() const { return config_; }
   double area_star() const { return area_star_; }
@@ -64,7 +70,8 @@ class MomentFeatureLaw : public ServoLaw {
   // Builds the features' input with the law's taught state (full-turn alpha's reference).
   FeatureInput Input(const Moments& m, const Plane& plane) const;
 
-  double zstar_ = 1, area_star_ = 0, p90_star_ = 0;
+  double zstar_ = 1, area_star_ = 0, visible_star_ = 0, p90_star_ = 0;
+  Eigen::MatrixXd L_;  // the last Step's interaction matrix
   int alpha_index_ = -1;            // alpha's row in s, or -1
   double last_alpha_error_ = NAN;   // e_alpha of the previous frame (NaN before the first)
   std::optional<AlphaReference> alpha_reference_;  // full-turn alpha: of the taught image

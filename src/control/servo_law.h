@@ -72,6 +72,10 @@ class ServoLaw {
   // The lambda of the law's time constant tau = 1 / lambda, which the stop windows are counted in
   // (docs/stop_rules.md, "Windows in time constants"); nullopt: servo.gain (LawGain).
   virtual std::optional<double> TimeConstantGain() const { return std::nullopt; }
+  // The interaction matrix of ServoCommand::s at the last Step (n x 6), for pmvs.Session's
+  // observation; empty for a law without one (the dense laws, whose features are the image).
+  // A copy: not called in the run loop.
+  virtual Eigen::MatrixXd InteractionMatrix() const { return {}; }
 };
 
 // The law's TimeConstantGain, or servo.gain; with the adaptive gain its smallest value,

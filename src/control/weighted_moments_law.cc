@@ -4,10 +4,13 @@
 // target may cross the image border. The features are the usual ones (xn, yn, an, sx, sy, alpha)
 // computed from the weighted jets; a* is the desired image's weighted m00.
 //
-// K: servo.weighted.K, or, when it is 0, K = ln(1e5) / r_in^4 with r_in the inscribed radius of
-// the desired image (w = 1e-5 at the edge midpoint nearest the principal point, less elsewhere
-// on the border). A partial view is not a lost target: the target is lost only when the weighted
-// m00 falls below lost_m00_fraction of the desired one.
+// K: servo.weighted.K, or, when it is 0, K = ln(1 / border_weight) / r_in^4 with r_in the
+// inscribed radius of the desired image: w = servo.weighted.border_weight (0.05) at the edge
+// midpoint nearest the principal point, less elsewhere on the border. 0.05 is the measured
+// trade-off between the convergence domain and the border crossing (docs/weighted_moments.md,
+// "Tuning"); the finite-difference tests use 1e-5, where L is exact to 1e-3. The target is lost when what the camera sees of it, the unweighted m00, falls
+// below lost_m00_fraction of the taught image's: not when the weight hides it (docs/weighted_moments.md,
+// "Target loss").
 #include <cmath>
 
 #include "control/moment_feature_law.h"
@@ -22,9 +25,13 @@ namespace {
 // servo.weighted: K = 0 means automatic (above; docs/weighted_moments.md).
 struct WeightedParams {
   double K = 0.0;
+  double border_weight = 0.05;
 };
 
-void Fields(FieldVisitor& v, WeightedParams& w) { v.Double("K", w.K, NonNegative()); }
+void Fields(FieldVisitor& v, WeightedParams& w) {
+  v.Double("K", w.K, NonNegative());
+  v.Double("border_weight", w.border_weight, Range{0, 1, true, true, "must be a number in (0, 1)"});
+}
 
 class WeightedMomentsLaw : public MomentFeatureLaw {
  public:
@@ -37,7 +44,7 @@ class WeightedMomentsLaw : public MomentFeatureLaw {
 
   nlohmann::json Summary() const override {
     nlohmann::json j = MomentFeatureLaw::Summary();
-    j.update({{"weight", "exp(-K r^4)"}, {"K", K_}, {"K_auto", p_.K == 0}, {"m00_star", area_star()}});
+    j.update({{"weight", "exp(-K r^4)"}, {"K", K_}, {"K_auto", p_.K == 0}, {"border_weight", p_.K == 0 ? p_.border_weight : NAN}, {"m00_star", area_star()}});
     return j;
   }
 
@@ -45,7 +52,8 @@ class WeightedMomentsLaw : public MomentFeatureLaw {
   void Configure(const GrayImage& desired, const Intrinsics& k) override {
     K_ = p_.K > 0
              ? p_.K
-             : AutoWeightK(k, static_cast<int>(desired.cols()), static_cast<int>(desired.rows()));
+             : AutoWeightK(k, static_cast<int>(desired.cols()), static_cast<int>(desired.rows()),
+                           p_.border_weight);
   }
   Moments ImageMoments(const GrayImage& image, const Intrinsics& k) const override {
     MomentOptions o;
@@ -57,6 +65,11 @@ class WeightedMomentsLaw : public MomentFeatureLaw {
     return MakeWeightedFeatureInput(m, plane, zstar, area_star, K_);
   }
   std::string Phase() const override { return "weighted_moments"; }
+  double VisibleArea(const GrayImage& image, const Intrinsics& k, const Moments&) const override {
+    MomentOptions o;
+    o.order = 0;
+    return ComputeMoments(image, k, o)(0, 0);
+  }
 
  private:
   WeightedParams p_;

@@ -54,22 +54,41 @@ void CsvLog::Cell(const std::string& text) {
   ++cells_;
 }
 
+void CsvLog::KeepRows() {
+  keep_ = true;
+  table_.clear();
+  for (const std::string& name : header_) table_.push_back(TableColumn{name, false, {}, {}});
+}
+
+void CsvLog::Keep(double value) {
+  if (keep_ && cells_ < static_cast<int>(table_.size())) table_[cells_].numbers.push_back(value);
+}
+
+void CsvLog::Keep(const std::string& text) {
+  if (!keep_ || cells_ >= static_cast<int>(table_.size())) return;
+  table_[cells_].text = true;
+  table_[cells_].texts.push_back(text);
+}
+
 CsvLog& CsvLog::Add(double value) {
+  Keep(value);
   Cell(FormatDouble(value));
   return *this;
 }
 
 CsvLog& CsvLog::Add(std::int64_t value) {
+  Keep(static_cast<double>(value));
   Cell(std::to_string(value));
   return *this;
 }
 
 CsvLog& CsvLog::Add(const Eigen::VectorXd& values) {
-  for (int i = 0; i < values.size(); ++i) Cell(FormatDouble(values[i]));
+  for (int i = 0; i < values.size(); ++i) Keep(values[i]), Cell(FormatDouble(values[i]));
   return *this;
 }
 
 CsvLog& CsvLog::Add(const std::string& text) {
+  Keep(text);
   if (!NeedsQuotes(text)) {
     Cell(text);
     return *this;

@@ -40,6 +40,17 @@ class CsvLog {
   void Flush();
   void Close();
 
+  // The rows, also kept in memory from KeepRows() on (called before the first row): a column of
+  // numbers as doubles, or of text (law_status, phase) as written. For pmvs.run's log arrays.
+  struct TableColumn {
+    std::string name;
+    bool text = false;
+    std::vector<double> numbers;
+    std::vector<std::string> texts;
+  };
+  void KeepRows();
+  const std::vector<TableColumn>& table() const { return table_; }
+
   const std::vector<std::string>& header() const { return header_; }
   const std::string& path() const { return path_; }
   std::int64_t rows() const { return rows_; }
@@ -55,6 +66,10 @@ class CsvLog {
   int cells_ = 0;
   std::int64_t rows_ = 0;
   std::size_t bytes_ = 0;  // file size after the last whole line
+  bool keep_ = false;
+  std::vector<TableColumn> table_;
+  void Keep(double value);
+  void Keep(const std::string& text);
 };
 
 }  // namespace pmvs

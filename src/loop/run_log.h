@@ -28,6 +28,8 @@ class RunLog {
          const std::vector<std::string>& diagnostic_names = {});
   void Write(const FrameRecord& r);
   void Close() { csv_->Close(); }
+  void KeepRows() { csv_->KeepRows(); }
+  const std::vector<CsvLog::TableColumn>& table() const { return csv_->table(); }
 
  private:
   int nfeat_, ndiag_;

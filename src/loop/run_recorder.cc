@@ -57,6 +57,7 @@ void RunRecorder::Taught(const GrayImage& desired, const std::vector<std::string
   desired_ = desired;
   if (opt_.write_frames) WritePng(dir_ + "/desired.png", desired);
   log_ = std::make_unique<RunLog>(dir_ + "/log.csv", names, diagnostics);
+  if (opt_.keep_log) log_->KeepRows();
 }
 
 void RunRecorder::Images(int it, const GrayImage& img) {

@@ -39,6 +39,10 @@ class RunRecorder {
   void Finish(const GrayImage& last_image);
 
   const RobotTrace& robot_trace() const { return trace_; }
+  // log.csv's columns, when RunOptions::keep_log (empty otherwise).
+  std::vector<CsvLog::TableColumn> LogTable() const {
+    return log_ ? log_->table() : std::vector<CsvLog::TableColumn>();
+  }
   int border_frames() const { return border_frames_; }
   nlohmann::json TimingJson() const;
   nlohmann::json TrackingJson() const;

@@ -1,227 +1,23 @@
-// One servo run in named steps (docs/stop_rules.md for the stop policy):
-//   Prepare   the world (scene, robot model, renderer), the law, the perturbations, the poses;
-//   Teach     render the desired view and give it to the law;
-//   Frame     render -> law -> stop policy -> log -> robot motion, once per camera frame;
-//   Summarize summary.json from the verdict, the last command and the recorder.
+// One servo run: a ServoSession (loop/servo_session.h) stepped with the law's own twist until a stop
+// rule or servo.max_iterations ends it, with a progress line.
 #include "loop/servo_run.h"
 
-#include <cmath>
-#include <memory>
-#include <string>
-
-#include "control/servo_law.h"
-#include "core/plane_warp.h"
-#include "io/atomic_file.h"
-#include "io/output_lock.h"
-#include "io/summary_json.h"
-#include "io/versions.h"
-#include "loop/arrival.h"
-#include "loop/failure_cause.h"
-#include "loop/interrupt.h"
 #include "loop/progress.h"
-#include "loop/run_recorder.h"
-#include "loop/servo_plant.h"
-#include "loop/stop_policy.h"
-#include "perturb/perturbation_engine.h"
-#include "scenario/scenario_poses.h"
+#include "loop/servo_session.h"
 
 namespace pmvs {
-namespace {
-
-using Clock = RunRecorder::Clock;
-
-// True when a pixel within margin of the image border is brighter than the background: the
-// constant-border assumption of eq. (26) is then broken.
-bool TouchesBorder(const GrayImage& I, int margin, float threshold = 2.0f) {
-  const int w = I.cols(), h = I.rows(), b = std::max(1, margin);
-  return (I.topRows(b) > threshold).any() || (I.bottomRows(b) > threshold).any() ||
-         (I.leftCols(b) > threshold).any() || (I.rightCols(b) > threshold).any() ||
-         (w == 0 || h == 0);
-}
-
-// Distance of the optical centre to the target plane, positive on the textured side. The CV
-// target frame has z into the target (scenario_poses.h), so the camera sits at negative z.
-double PlaneDistance(const Eigen::Isometry3d& camera_T_target) {
-  return -camera_T_target.inverse().translation().z();
-}
-
-// One process per output folder (io/output_lock.h), taken before anything in it is touched.
-std::unique_ptr<OutputLock> LockOutput(const std::string& dir) {
-  CheckWritableDir(dir);
-  return std::make_unique<OutputLock>(dir);
-}
-
-struct Run {
-  Run(const Scenario& s, const RunOptions& o)
-      : sc(s),
-        opt(o),
-        lock(LockOutput(o.out_dir.empty() ? s.output.dir : o.out_dir)),
-        dir(RunRecorder::CheckOutput(o.out_dir.empty() ? s.output.dir : o.out_dir, o)),
-        law(MakeServoLaw(s.servo)),
-        plant(MakeServoPlant(s)),
-        recorder(s, o, dir, *plant),
-        windows(MakeStopWindows(s.servo.stop, LawGain(*law, s.servo), 1.0 / s.camera.rate_hz)),
-        stop(s.servo, windows) {}
-
-  const Scenario& sc;
-  const RunOptions& opt;
-  std::unique_ptr<OutputLock> lock;  // held until the run ends
-  std::string dir;
-  std::unique_ptr<ServoLaw> law;
-  std::unique_ptr<ServoPlant> plant;
-  RunRecorder recorder;
-  StopWindows windows;
-  StopPolicy stop;
-  std::unique_ptr<PerturbationEngine> perturb;
-  Intrinsics k_ctl;
-  Eigen::Isometry3d w_T_des, w_T_init;
-  ServoCommand cmd;
-  GrayImage image;
-};
-
-void Prepare(Run& r) {
-  // Perturbations: world, sensor and controller side (src/perturb).
-  r.perturb = r.plant->MakePerturbations(r.sc);
-  r.k_ctl = r.perturb->ControllerIntrinsics(r.plant->intrinsics());
-  r.w_T_des = r.plant->world_T_target() * DesiredTargetPose(r.sc).inverse();
-  r.w_T_init = r.plant->world_T_target() * InitialTargetPose(r.sc).inverse();
-}
-
-// Render the desired view, as a robot is taught by showing, then go to the initial pose.
-void Teach(Run& r) {
-  ServoPlant& w = *r.plant;
-  w.PlaceCamera(r.w_T_des);
-  w.ApplyTeachPerturbations(*r.perturb);
-  const GrayImage desired = w.RenderGray();
-  Plane plane_des = PlaneFromPose(w.TargetInCamera());
-  const double zscale = r.perturb->ControllerZstar(1.0 / plane_des.C) * plane_des.C;
-  plane_des.A /= zscale, plane_des.B /= zscale, plane_des.C /= zscale;
-  r.law->Teach(desired, r.k_ctl, plane_des);
-  w.PlaceCamera(r.w_T_init);
-  r.recorder.Taught(desired, r.law->FeatureNames(), r.law->DiagnosticNames());
-  for (const std::string& warning : r.law->Warnings()) {
-    std::fprintf(stderr, "pmvs: warning: %s\n", warning.c_str());
-  }
-}
-
-// One camera frame; returns the verdict when the run stops at it.
-std::optional<StopVerdict> Frame(Run& r, int it, FrameMotion* arrived) {
-  ServoPlant& w = *r.plant;
-  const auto t0 = Clock::now();
-  w.ApplyWorldPerturbations(*r.perturb);
-  r.image = r.perturb->ProcessImage(w.RenderGray(), it);
-  const auto t1 = Clock::now();
-  ServoFrame f;
-  f.image = &r.image;
-  f.k = r.k_ctl;
-  f.iteration = it;
-  f.t = w.time();
-  const Eigen::Isometry3d c_T_t = w.TargetInCamera();
-  f.true_plane = PlaneFromPose(c_T_t);
-  r.cmd = r.law->Step(f);
-  const auto t2 = Clock::now();
-
-  FrameRecord rec;
-  rec.iteration = it;
-  rec.t = w.time();
-  rec.cmd = &r.cmd;
-  rec.q = w.JointPositions();
-  rec.qdot = w.JointVelocities();
-  rec.pose = ComputePoseError(r.w_T_des, w.CameraPose());
-  rec.border_touch = TouchesBorder(r.image, r.sc.servo.border.margin_px);
-  rec.joint_limit = arrived->joint_limit;
-  r.recorder.Images(it, r.image);
-
-  FrameFacts facts;
-  facts.cmd = &r.cmd;
-  facts.speed = std::max(r.cmd.v.norm(), w.Speed());
-  facts.interrupted = InterruptRequested();
-  facts.border_touch = rec.border_touch;
-  facts.joint_limit = rec.joint_limit;
-  facts.plane_distance_m = PlaneDistance(c_T_t);
-  facts.camera_pose = w.CameraPose();
-  std::optional<StopVerdict> verdict = r.stop.Check(facts);
-  if (verdict) {
-    r.cmd.v.setZero();  // nothing reaches the robot after a stop
-    r.recorder.Row(rec, nullptr);
-    return verdict;
-  }
-  const Vector6d v = r.perturb->HoldCommand(r.perturb->ControllerTwistToCamera(r.cmd.v), it);
-  const FrameMotion motion = w.Move(v, 1.0 / r.sc.camera.rate_hz);
-  rec.tracking_error = motion.tracking_error;
-  r.recorder.Row(rec, &motion);
-  r.recorder.Timing(t0, t1, t2, Clock::now());
-  *arrived = motion;
-  return std::nullopt;
-}
-
-nlohmann::json Summarize(Run& r, StopVerdict verdict, int iterations) {
-  ServoPlant& w = *r.plant;
-  const ServoCommand& cmd = r.cmd;
-  const PoseError final_error = ComputePoseError(r.w_T_des, w.CameraPose());
-  const bool success = JudgeArrival(r.sc.success, final_error, &verdict);
-  const CauseEvidence evidence{success, &r.stop.errors(), &r.stop.jumps(), r.windows,
-                               &r.recorder.robot_trace()};
-  nlohmann::json s;
-  s["status"] = RunStatusName(verdict.status);
-  s["success"] = success;
-  s["message"] = verdict.message;
-  s["stop_rule"] = verdict.rule;
-  s["failure"] = ToJson(ClassifyFailure(verdict, evidence));
-  s["iterations"] = iterations;
-  s["sim_time_s"] = w.time();
-  s["final_pose_error"] = ToJson(final_error);
-  s["success_tolerance"] = {{"translation_mm", r.sc.success.translation_mm},
-                            {"rotation_deg", r.sc.success.rotation_deg}};
-  s["error_jumps"] = r.stop.jumps().size();
-  s["stop_windows"] = ToJson(r.windows);
-  s["warnings"] = r.law->Warnings();
-  s["final_feature_error_norm"] = cmd.error_norm;
-  s["final_feature_error"] = std::vector<double>(cmd.e.data(), cmd.e.data() + cmd.e.size());
-  s["feature_names"] = r.law->FeatureNames();
-  s["law"] = r.sc.servo.law;
-  s["law_details"] = r.law->Summary();
-  s["robot_model"] = r.sc.robot.model;
-  s["twist_tracking"] = r.recorder.TrackingJson();
-  s["border_touch_frames"] = r.recorder.border_frames();
-  s["interaction_uses_true_plane"] = r.sc.servo.interaction != Interaction::kDesired;
-  s["timing"] = r.recorder.TimingJson();
-  const Intrinsics& k = w.intrinsics();
-  s["intrinsics"] = {{"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx}, {"cy", k.cy}};
-  s["gl"] = w.RendererDescription();
-  s["scenario"] = ToJson(r.sc);
-  s["versions"] = SoftwareVersions();
-  return s;
-}
-
-}  // namespace
 
 RunResult RunServo(const Scenario& sc, const RunOptions& opt) {
-  Run r(sc, opt);
-  Prepare(r);
-  Teach(r);
-  InstallInterruptHandlers();
+  ServoSession session(sc, opt);
   Progress progress(opt.progress, sc.servo.max_iterations);
-  std::optional<StopVerdict> verdict;
-  FrameMotion arrived;
-  int it = 0;
-  for (; it < sc.servo.max_iterations && !verdict; ++it) {
-    verdict = Frame(r, it, &arrived);
-    if (!verdict) progress.Update(it, r.cmd.error_norm);
+  while (!session.done()) {
+    const int it = session.iteration();
+    const double error = session.command().error_norm;
+    session.Step(session.command().v);
+    progress.Update(it, error);
   }
-  if (verdict) --it;  // the stopping frame is not counted as an iteration
   progress.Finish();
-  r.recorder.Finish(r.image);
-  const StopVerdict v = verdict ? *verdict : r.stop.OutOfIterations();
-
-  RunResult res;
-  res.out_dir = r.dir;
-  res.summary = Summarize(r, v, it);
-  WriteJsonAtomic(r.dir + "/summary.json", res.summary);
-  res.status = RunStatusFromName(res.summary["status"].get<std::string>());
-  res.success = res.summary["success"].get<bool>();
-  res.iterations = it;
-  return res;
+  return session.Finish();
 }
 
 }  // namespace pmvs

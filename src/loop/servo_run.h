@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/csv_log.h"
 #include "loop/run_status.h"
 #include "scenario/scenario.h"
 
@@ -20,6 +21,11 @@ struct RunOptions {
   // frames/overview_%05d.png, every output.frame_every frames (every frame when that is < 1),
   // for scripts/report.py's run.mp4.
   bool video = false;
+  // SIGINT / SIGTERM end the run with status interrupted (loop/interrupt.h). pmvs.Session leaves
+  // Python's handlers in place instead.
+  bool handle_signals = true;
+  // Keep log.csv's rows in memory too (RunResult::log), for pmvs.run.
+  bool keep_log = false;
 };
 
 struct RunResult {
@@ -28,6 +34,7 @@ struct RunResult {
   int iterations = 0;
   nlohmann::json summary;  // what summary.json holds
   std::string out_dir;
+  std::vector<CsvLog::TableColumn> log;  // log.csv's columns, with RunOptions::keep_log
 };
 
 // Throws InputError / SetupError for problems found before the run starts (nothing is written

@@ -9,7 +9,7 @@ def test_bad_intrinsics_as_the_cli(pmvs, tmp_path):
     write_pgm(tmp_path / "img.pgm", blob_image())
     want = cli_error("moments", tmp_path / "img.pgm", "--fx", 0, "--fy", 100, "--cx", 1, "--cy", 1)
     with pytest.raises(ValueError) as e:
-        pmvs.moments(blob_image(), 0, 100, 1, 1)
+        pmvs.moments(blob_image(), fx=0, fy=100, cx=1, cy=1)
     assert str(e.value) == want
     with pytest.raises(ValueError) as e:
         pmvs.features(blob_image(), pmvs.Intrinsics(0, 100, 1, 1))
@@ -20,9 +20,9 @@ def test_zero_image_names_the_argument(pmvs):
     with pytest.raises(ValueError, match=r"^image: the image has zero intensity \(m00 = 0\)$"):
         pmvs.features(np.zeros((8, 8), np.uint8), pmvs.Intrinsics(10, 10, 3.5, 3.5))
     with pytest.raises(ValueError, match="dtype int32 is not one of uint8, float32, float64"):
-        pmvs.moments(np.ones((4, 4), np.int32), 1, 1, 0, 0)
+        pmvs.moments(np.ones((4, 4), np.int32), fx=1, fy=1, cx=0, cy=0)
     with pytest.raises(ValueError, match=r"must be a 2-D gray image .* got shape \(4,\)"):
-        pmvs.moments(np.ones(4, np.uint8), 1, 1, 0, 0)
+        pmvs.moments(np.ones(4, np.uint8), fx=1, fy=1, cx=0, cy=0)
 
 
 @pytest.mark.parametrize("case", [

@@ -17,7 +17,7 @@ def test_moments_equal_the_cli_on_an_8bit_image(pmvs, tmp_path, order):
     write_pgm(tmp_path / "img.pgm", img)
     want = cli_json("moments", tmp_path / "img.pgm", "--fx", K["fx"], "--fy", K["fy"], "--cx",
                     K["cx"], "--cy", K["cy"], "--order", order)["moments"]
-    got = pmvs.moments(img, K["fx"], K["fy"], K["cx"], K["cy"], order=order)
+    got = pmvs.moments(img, pmvs.Intrinsics(**K), order=order)
     assert sorted(got) == sorted(want)
     for key in want:  # the CLI reads the file as floats, the module takes the 8-bit kernel
         assert close(got[key], want[key], 1e-12), (key, got[key], want[key])

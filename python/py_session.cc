@@ -1,0 +1,177 @@
+// pmvs.Session: one servo run a frame at a time (loop/servo_session.h), with Gymnasium's Env
+// conventions and no dependency on gymnasium (docs/python.md, "Sessions"):
+//   obs, info = s.reset(seed=None)
+//   obs, reward, terminated, truncated, info = s.step(v)
+// obs: the law's input image, the controller's intrinsics and the active law's s, error (s - s*,
+// wrapped as the law wraps it) and L; info: the true pose error, the law's own twist, and once the
+// run has ended its status and stop rule. reward is minus the feature error norm.
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+
+#include "core/error.h"
+#include "loop/servo_session.h"
+#include "py_common.h"
+#include "robot/mujoco_handlers.h"
+
+namespace pmvs::python {
+namespace {
+
+namespace fs = std::filesystem;
+
+py::array_t<std::uint8_t> RgbArray(const RgbImage& rgb) {
+  py::array_t<std::uint8_t> a({rgb.height, rgb.width, 3});
+  std::copy(rgb.data.data(), rgb.data.data() + rgb.data.size(), a.mutable_data());
+  return a;
+}
+
+class Session {
+ public:
+  Session(const py::object& scenario, const std::vector<std::string>& sets, const py::object& out,
+          bool frames)
+      : scenario_(LoadScenarioArg(scenario, sets)) {
+    if (!out.is_none()) {
+      out_ = py::module_::import("os").attr("fspath")(out).cast<std::string>();
+    }
+    frames_ = frames;
+  }
+  ~Session() { Close(); }
+
+  py::tuple Reset(const py::object& seed, const py::object& options) {
+    const ScopedMujocoHandlers mujoco_handlers;
+    Close();
+    Scenario sc = scenario_;
+    if (!seed.is_none()) sc.perturbations.sensor.seed = seed.cast<std::uint64_t>();
+    RunOptions opt;
+    opt.progress = false;
+    opt.write_frames = frames_;
+    opt.handle_signals = false;  // Ctrl-C stays Python's KeyboardInterrupt, between steps
+    if (out_.empty()) {
+      // Nothing asked for: the run's files go to a folder of its own under $TMPDIR, removed
+      // when the run is closed.
+      const char* tmp = std::getenv("TMPDIR");
+      std::string dir = (tmp && *tmp ? std::string(tmp) : std::string("/tmp")) + "/pmvs_session_XXXXXX";
+      if (!mkdtemp(dir.data())) throw SetupError("pmvs.Session: cannot make a folder under $TMPDIR");
+      scratch_ = opt.out_dir = dir;
+    } else {
+      opt.out_dir = out_;
+    }
+    {
+      py::gil_scoped_release nogil;
+      s_ = std::make_unique<ServoSession>(sc, opt);
+    }
+    return py::make_tuple(Observation(), Info());
+  }
+
+  py::tuple Step(const Eigen::VectorXd& v) {
+    if (!s_) throw std::runtime_error("pmvs.Session.step: call reset() first");
+    if (s_->done()) throw std::runtime_error("pmvs.Session.step: the run has ended; call reset()");
+    if (v.size() != 6) {
+      throw InputError("pmvs.Session.step: v must be a camera twist of 6 numbers (vx vy vz wx wy "
+                       "wz), got " + std::to_string(v.size()));
+    }
+    const ScopedMujocoHandlers mujoco_handlers;
+    {
+      py::gil_scoped_release nogil;
+      s_->Step(Vector6d(v));
+      if (s_->done()) s_->Finish();
+    }
+    const double reward = -s_->command().error_norm;
+    const bool truncated = s_->truncated();
+    return py::make_tuple(Observation(), reward, s_->done() && !truncated, truncated, Info());
+  }
+
+  py::array_t<std::uint8_t> Render() {
+    if (!s_) throw std::runtime_error("pmvs.Session.render: call reset() first");
+    const ScopedMujocoHandlers mujoco_handlers;
+    RgbImage rgb;
+    {
+      py::gil_scoped_release nogil;
+      rgb = s_->RenderRgb();
+    }
+    return RgbArray(rgb);
+  }
+
+  // summary.json of the ended run (None before it ends).
+  py::object Summary() const {
+    if (!s_ || !s_->done()) return py::none();
+    return JsonToPy(const_cast<ServoSession&>(*s_).Finish().summary);
+  }
+
+  std::string Out() const { return out_; }
+
+  void Close() {
+    if (s_) {
+      s_->Finish();
+      s_.reset();
+    }
+    if (!scratch_.empty()) {
+      std::error_code ec;
+      fs::remove_all(scratch_, ec);
+      scratch_.clear();
+    }
+  }
+
+ private:
+  py::dict Observation() const {
+    const ServoCommand& c = s_->command();
+    py::dict obs;
+    obs["image"] = ToUnitArray(s_->image());
+    obs["k"] = s_->intrinsics();
+    obs["s"] = c.s;
+    obs["error"] = c.e;
+    obs["L"] = s_->law().InteractionMatrix();
+    return obs;
+  }
+
+  py::dict Info() const {
+    const ServoCommand& c = s_->command();
+    const PoseError pe = s_->pose_error();
+    py::dict info;
+    info["iteration"] = s_->iteration();
+    info["pose_error"] = py::dict(py::arg("translation_norm_mm") = pe.translation_norm_mm(),
+                                  py::arg("rotation_norm_deg") = pe.rotation_norm_deg());
+    info["command"] = Eigen::VectorXd(c.v);  // the law's own twist for this frame
+    info["error_norm"] = c.error_norm;
+    info["law_status"] = LawStatusName(c.status);
+    if (s_->done()) {
+      const nlohmann::json& summary = const_cast<ServoSession&>(*s_).Finish().summary;
+      info["status"] = summary["status"].get<std::string>();
+      info["stop_rule"] = summary["stop_rule"].get<std::string>();
+      info["success"] = summary["success"].get<bool>();
+    }
+    return info;
+  }
+
+  Scenario scenario_;
+  std::string out_, scratch_;
+  bool frames_ = false;
+  std::unique_ptr<ServoSession> s_;
+};
+
+}  // namespace
+
+void BindSession(py::module_& m) {
+  py::class_<Session>(m, "Session",
+                      "One servo run a frame at a time, with Gymnasium's Env conventions "
+                      "(docs/python.md, \"Sessions\")")
+      .def(py::init<const py::object&, const std::vector<std::string>&, const py::object&, bool>(),
+           py::arg("scenario") = py::none(), py::arg("set") = std::vector<std::string>(),
+           py::arg("out") = py::none(), py::arg("frames") = false)
+      .def("reset", &Session::Reset, py::arg("seed") = py::none(), py::arg("options") = py::none(),
+           "(obs, info): teach, go to the initial pose, observe frame 0. seed, when given, seeds "
+           "the sensor noise (perturbations.sensor.seed).")
+      .def("step", &Session::Step, py::arg("v"),
+           "(obs, reward, terminated, truncated, info): the camera twist v (6, the controller's "
+           "camera frame) for one frame, then the next frame. terminated: a stop rule ended the "
+           "run; truncated: servo.max_iterations did.")
+      .def("render", &Session::Render, "The camera's RGB view now, H x W x 3 uint8.")
+      .def("close", &Session::Close, "End the run (status interrupted if it had not ended); "
+                                     "writes summary.json")
+      .def_property_readonly("summary", &Session::Summary, "summary.json of the ended run, or None")
+      .def_property_readonly("out", &Session::Out, "the run folder given as out= ('' for none)")
+      .def("__enter__", [](Session& s) -> Session& { return s; })
+      .def("__exit__", [](Session& s, py::args) { s.Close(); });
+}
+
+}  // namespace pmvs::python

@@ -1,0 +1,287 @@
+// One servo run in named steps (docs/stop_rules.md for the stop policy):
+//   Prepare   the world (scene, robot model, renderer), the law, the perturbations, the poses;
+//   Teach     render the desired view and give it to the law;
+//   Observe   render -> law -> stop policy, once per camera frame;
+//   Act       the frame's twist -> robot motion -> log row, then the next Observe;
+//   Summarize summary.json from the verdict, the last command and the recorder.
+#include "loop/servo_session.h"
+
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "core/plane_warp.h"
+#include "io/atomic_file.h"
+#include "io/output_lock.h"
+#include "io/summary_json.h"
+#include "io/versions.h"
+#include "loop/arrival.h"
+#include "loop/failure_cause.h"
+#include "loop/interrupt.h"
+#include "loop/run_recorder.h"
+#include "loop/servo_plant.h"
+#include "loop/stop_policy.h"
+#include "perturb/perturbation_engine.h"
+#include "scenario/scenario_poses.h"
+
+namespace pmvs {
+namespace {
+
+using Clock = RunRecorder::Clock;
+
+// True when a pixel within margin of the image border is brighter than the background: the
+// constant-border assumption of eq. (26) is then broken.
+bool TouchesBorder(const GrayImage& I, int margin, float threshold = 2.0f) {
+  const int w = I.cols(), h = I.rows(), b = std::max(1, margin);
+  return (I.topRows(b) > threshold).any() || (I.bottomRows(b) > threshold).any() ||
+         (I.leftCols(b) > threshold).any() || (I.rightCols(b) > threshold).any() ||
+         (w == 0 || h == 0);
+}
+
+// Distance of the optical centre to the target plane, positive on the textured side. The CV
+// target frame has z into the target (scenario_poses.h), so the camera sits at negative z.
+double PlaneDistance(const Eigen::Isometry3d& camera_T_target) {
+  return -camera_T_target.inverse().translation().z();
+}
+
+// One process per output folder (io/output_lock.h), taken before anything in it is touched.
+std::unique_ptr<OutputLock> LockOutput(const std::string& dir) {
+  CheckWritableDir(dir);
+  return std::make_unique<OutputLock>(dir);
+}
+
+}  // namespace
+
+struct ServoSession::State {
+  State(const Scenario& s, const RunOptions& o)
+      : sc(s),
+        opt(o),
+        lock(LockOutput(o.out_dir.empty() ? sc.output.dir : o.out_dir)),
+        dir(RunRecorder::CheckOutput(o.out_dir.empty() ? sc.output.dir : o.out_dir, opt)),
+        law(MakeServoLaw(sc.servo)),
+        plant(MakeServoPlant(sc)),
+        recorder(sc, opt, dir, *plant),
+        windows(MakeStopWindows(sc.servo.stop, LawGain(*law, sc.servo), 1.0 / sc.camera.rate_hz)),
+        stop(sc.servo, windows) {}
+
+  const Scenario sc;  // copies: a session outlives its caller's arguments
+  const RunOptions opt;
+  std::unique_ptr<OutputLock> lock;  // held until the run ends
+  std::string dir;
+  std::unique_ptr<ServoLaw> law;
+  std::unique_ptr<ServoPlant> plant;
+  RunRecorder recorder;
+  StopWindows windows;
+  StopPolicy stop;
+  std::unique_ptr<PerturbationEngine> perturb;
+  Intrinsics k_ctl;
+  Eigen::Isometry3d w_T_des, w_T_init;
+  ServoCommand cmd;
+  GrayImage image;
+  // The observed frame, waiting for its twist.
+  int it = 0;
+  FrameRecord rec;
+  FrameMotion arrived;  // the motion that led to this frame
+  Clock::time_point t0, t1, t2;
+  std::optional<StopVerdict> verdict;
+  int iterations = 0;
+  bool truncated = false;
+  std::optional<RunResult> result;
+};
+
+namespace {
+
+using State = ServoSession::State;
+
+void Prepare(State& r) {
+  // Perturbations: world, sensor and controller side (src/perturb).
+  r.perturb = r.plant->MakePerturbations(r.sc);
+  r.k_ctl = r.perturb->ControllerIntrinsics(r.plant->intrinsics());
+  r.w_T_des = r.plant->world_T_target() * DesiredTargetPose(r.sc).inverse();
+  r.w_T_init = r.plant->world_T_target() * InitialTargetPose(r.sc).inverse();
+}
+
+// Render the desired view, as a robot is taught by showing, then go to the initial pose.
+void Teach(State& r) {
+  ServoPlant& w = *r.plant;
+  w.PlaceCamera(r.w_T_des);
+  w.ApplyTeachPerturbations(*r.perturb);
+  const GrayImage desired = w.RenderGray();
+  Plane plane_des = PlaneFromPose(w.TargetInCamera());
+  const double zscale = r.perturb->ControllerZstar(1.0 / plane_des.C) * plane_des.C;
+  plane_des.A /= zscale, plane_des.B /= zscale, plane_des.C /= zscale;
+  r.law->Teach(desired, r.k_ctl, plane_des);
+  w.PlaceCamera(r.w_T_init);
+  r.recorder.Taught(desired, r.law->FeatureNames(), r.law->DiagnosticNames());
+  for (const std::string& warning : r.law->Warnings()) {
+    std::fprintf(stderr, "pmvs: warning: %s\n", warning.c_str());
+  }
+}
+
+// Camera frame `it`: render, the law's command, the stop policy. A stopping frame is logged at
+// once, with a zero twist (nothing reaches the robot after a stop).
+void Observe(State& r, int it) {
+  ServoPlant& w = *r.plant;
+  r.it = it;
+  r.t0 = Clock::now();
+  w.ApplyWorldPerturbations(*r.perturb);
+  r.image = r.perturb->ProcessImage(w.RenderGray(), it);
+  r.t1 = Clock::now();
+  ServoFrame f;
+  f.image = &r.image;
+  f.k = r.k_ctl;
+  f.iteration = it;
+  f.t = w.time();
+  const Eigen::Isometry3d c_T_t = w.TargetInCamera();
+  f.true_plane = PlaneFromPose(c_T_t);
+  r.cmd = r.law->Step(f);
+  r.t2 = Clock::now();
+
+  FrameRecord& rec = r.rec;
+  rec = FrameRecord();
+  rec.iteration = it;
+  rec.t = w.time();
+  rec.cmd = &r.cmd;
+  rec.q = w.JointPositions();
+  rec.qdot = w.JointVelocities();
+  rec.pose = ComputePoseError(r.w_T_des, w.CameraPose());
+  rec.border_touch = TouchesBorder(r.image, r.sc.servo.border.margin_px);
+  rec.joint_limit = r.arrived.joint_limit;
+  r.recorder.Images(it, r.image);
+
+  FrameFacts facts;
+  facts.cmd = &r.cmd;
+  facts.speed = std::max(r.cmd.v.norm(), w.Speed());
+  facts.interrupted = InterruptRequested();
+  facts.border_touch = rec.border_touch;
+  facts.joint_limit = rec.joint_limit;
+  facts.plane_distance_m = PlaneDistance(c_T_t);
+  facts.camera_pose = w.CameraPose();
+  r.verdict = r.stop.Check(facts);
+  if (r.verdict) {
+    r.cmd.v.setZero();
+    r.recorder.Row(rec, nullptr);
+    r.iterations = it;  // the stopping frame is not counted as an iteration
+  }
+}
+
+// The observed frame's twist v for one frame period, its log row, then the next frame.
+void Act(State& r, const Vector6d& v) {
+  ServoPlant& w = *r.plant;
+  if (!v.allFinite()) {
+    r.cmd.v.setZero();
+    r.verdict = StopVerdict{RunStatus::kNonFinite, "twist",
+                            "the twist given for frame " + std::to_string(r.it) +
+                                " is not finite (not sent to the robot)"};
+    r.recorder.Row(r.rec, nullptr);
+    r.iterations = r.it;
+    return;
+  }
+  r.cmd.v = v;  // the log shows the twist that was sent
+  const Vector6d vc = r.perturb->HoldCommand(r.perturb->ControllerTwistToCamera(v), r.it);
+  const FrameMotion motion = w.Move(vc, 1.0 / r.sc.camera.rate_hz);
+  r.rec.tracking_error = motion.tracking_error;
+  r.recorder.Row(r.rec, &motion);
+  r.recorder.Timing(r.t0, r.t1, r.t2, Clock::now());
+  r.arrived = motion;
+  if (r.it + 1 >= r.sc.servo.max_iterations) {
+    r.verdict = r.stop.OutOfIterations();
+    r.iterations = r.sc.servo.max_iterations;
+    r.truncated = true;
+    return;
+  }
+  Observe(r, r.it + 1);
+}
+
+nlohmann::json Summarize(State& r, StopVerdict verdict, int iterations) {
+  ServoPlant& w = *r.plant;
+  const ServoCommand& cmd = r.cmd;
+  const PoseError final_error = ComputePoseError(r.w_T_des, w.CameraPose());
+  const bool success = JudgeArrival(r.sc.success, final_error, &verdict);
+  const CauseEvidence evidence{success, &r.stop.errors(), &r.stop.jumps(), r.windows,
+                               &r.recorder.robot_trace()};
+  nlohmann::json s;
+  s["status"] = RunStatusName(verdict.status);
+  s["success"] = success;
+  s["message"] = verdict.message;
+  s["stop_rule"] = verdict.rule;
+  s["failure"] = ToJson(ClassifyFailure(verdict, evidence));
+  s["iterations"] = iterations;
+  s["sim_time_s"] = w.time();
+  s["final_pose_error"] = ToJson(final_error);
+  s["success_tolerance"] = {{"translation_mm", r.sc.success.translation_mm},
+                            {"rotation_deg", r.sc.success.rotation_deg}};
+  s["error_jumps"] = r.stop.jumps().size();
+  s["stop_windows"] = ToJson(r.windows);
+  s["warnings"] = r.law->Warnings();
+  s["final_feature_error_norm"] = cmd.error_norm;
+  s["final_feature_error"] = std::vector<double>(cmd.e.data(), cmd.e.data() + cmd.e.size());
+  s["feature_names"] = r.law->FeatureNames();
+  s["law"] = r.sc.servo.law;
+  s["law_details"] = r.law->Summary();
+  s["robot_model"] = r.sc.robot.model;
+  s["twist_tracking"] = r.recorder.TrackingJson();
+  s["border_touch_frames"] = r.recorder.border_frames();
+  s["interaction_uses_true_plane"] = r.sc.servo.interaction != Interaction::kDesired;
+  s["timing"] = r.recorder.TimingJson();
+  const Intrinsics& k = w.intrinsics();
+  s["intrinsics"] = {{"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx}, {"cy", k.cy}};
+  s["gl"] = w.RendererDescription();
+  s["scenario"] = ToJson(r.sc);
+  s["versions"] = SoftwareVersions();
+  return s;
+}
+
+}  // namespace
+
+ServoSession::ServoSession(const Scenario& sc, const RunOptions& opt)
+    : r_(std::make_unique<State>(sc, opt)) {
+  Prepare(*r_);
+  Teach(*r_);
+  if (opt.handle_signals) InstallInterruptHandlers();
+  if (sc.servo.max_iterations > 0) Observe(*r_, 0);
+  else r_->verdict = r_->stop.OutOfIterations(), r_->truncated = true;
+}
+
+ServoSession::~ServoSession() = default;
+
+void ServoSession::Step(const Vector6d& v) {
+  if (!done()) Act(*r_, v);
+}
+
+bool ServoSession::done() const { return r_->verdict.has_value(); }
+bool ServoSession::truncated() const { return r_->truncated; }
+
+const RunResult& ServoSession::Finish() {
+  State& r = *r_;
+  if (r.result) return *r.result;
+  if (!r.verdict) {
+    r.verdict = StopVerdict{RunStatus::kInterrupted, "closed",
+                            "closed before it ended, at frame " + std::to_string(r.it)};
+    r.cmd.v.setZero();
+    r.recorder.Row(r.rec, nullptr);
+    r.iterations = r.it;
+  }
+  r.recorder.Finish(r.image);
+  RunResult res;
+  res.out_dir = r.dir;
+  res.summary = Summarize(r, *r.verdict, r.iterations);
+  WriteJsonAtomic(r.dir + "/summary.json", res.summary);
+  res.status = RunStatusFromName(res.summary["status"].get<std::string>());
+  res.success = res.summary["success"].get<bool>();
+  res.iterations = r.iterations;
+  res.log = r.recorder.LogTable();
+  r.result = std::move(res);
+  r.lock.reset();
+  return *r.result;
+}
+
+int ServoSession::iteration() const { return r_->it; }
+const GrayImage& ServoSession::image() const { return r_->image; }
+const ServoCommand& ServoSession::command() const { return r_->cmd; }
+const Intrinsics& ServoSession::intrinsics() const { return r_->k_ctl; }
+PoseError ServoSession::pose_error() const { return r_->rec.pose; }
+const ServoLaw& ServoSession::law() const { return *r_->law; }
+RgbImage ServoSession::RenderRgb() { return r_->plant->RenderRgb(); }
+
+}  // namespace pmvs

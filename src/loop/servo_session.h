@@ -1,0 +1,60 @@
+// A servo run one frame at a time: the loop of RunServo (loop/servo_run.h) opened up, so that the
+// twist of each frame can come from outside (pmvs.Session, docs/python.md). RunServo is this
+// session stepped with the law's own twist, so both write the same log.csv and summary.json.
+//
+//   ServoSession s(scenario, options);   // prepare, teach, observe frame 0
+//   while (!s.done()) s.Step(s.command().v);
+//   RunResult r = s.Finish();            // final images, summary.json
+//
+// Each observation is one camera frame: the image, the law's command for it (features, error,
+// twist) and the stop policy's verdict on it. Step(v) sends v to the robot for one frame, then
+// observes the next frame.
+#pragma once
+#include <memory>
+
+#include "control/servo_law.h"
+#include "core/image.h"
+#include "loop/pose_error.h"
+#include "loop/servo_run.h"
+
+namespace pmvs {
+
+class ServoSession {
+ public:
+  // Throws InputError / SetupError as RunServo does (nothing written then).
+  ServoSession(const Scenario& scenario, const RunOptions& options);
+  ~ServoSession();
+  ServoSession(const ServoSession&) = delete;
+  ServoSession& operator=(const ServoSession&) = delete;
+
+  // The twist v (the controller's camera frame, as ServoCommand::v) for one frame. A twist that
+  // is not finite is never sent: the run stops with status non_finite. No-op once done().
+  void Step(const Vector6d& v);
+  // The run has stopped: a verdict of the stop policy, or servo.max_iterations frames.
+  bool done() const;
+  // done() by servo.max_iterations (Gymnasium's "truncated") rather than by a stop rule.
+  bool truncated() const;
+  // Closes the run (an unfinished one ends `interrupted`, "closed before it ended"), writes the
+  // final images and summary.json. Once; later calls return the same result.
+  const RunResult& Finish();
+
+  // The observed frame: its index, the law's input image (gray 0..255, after the sensor), the
+  // law's command (its s, s*, e and twist; v is zero on a stopping frame), the controller's
+  // intrinsics, and the true camera pose error.
+  int iteration() const;
+  const GrayImage& image() const;
+  const ServoCommand& command() const;
+  const Intrinsics& intrinsics() const;
+  PoseError pose_error() const;
+  // The law, for its interaction matrix (ServoLaw::InteractionMatrix) and names.
+  const ServoLaw& law() const;
+  // The camera's colour view now (no sensor model), as `pmvs render`.
+  RgbImage RenderRgb();
+
+  struct State;  // servo_session.cc
+
+ private:
+  std::unique_ptr<State> r_;
+};
+
+}  // namespace pmvs
