@@ -1,8 +1,7 @@
 # Convergence domain of the servo laws: the paper's 6-DOF set-up (natural texture) started from
-# 50 random poses in each of 5 shells of growing |dT| and |dR| (250 poses; per_shell: 100 gives
-# the first campaign's 500), for every law, on the gantry and on the free-flying camera (which
-# separates the law from the robot). 5 x 50 x 4 x 2 = 2000 runs, and every gantry failure again
-# on the free camera
+# 100 random poses in each of 5 shells of growing |dT| and |dR| (the first campaign's 500 poses),
+# for every law, on the gantry and on the free-flying camera (which separates the law from the
+# robot). 5 x 100 x 4 x 2 = 4000 runs, and every gantry failure again on the free camera
 # (attribution: counterfactual, docs/stop_rules.md, "Failure causes")
 # at 320x240 (drop the two camera keys for 640x480). Each law at its reference tuning: the moment
 # laws with full-turn alpha (ViSP's rule, its threshold scaled: docs/alpha_full_turn.md) and lambda = 0.5; pure
@@ -23,7 +22,7 @@ set:
 sampler:
   kind: random
   shells: 5
-  per_shell: 50
+  per_shell: 100
   seed: 2013
   translation_m: [0.0, 0.25]
   rotation_deg: [0.0, 40.0]
