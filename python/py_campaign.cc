@@ -45,18 +45,37 @@ void RunHere(const std::string& scenario, const std::vector<std::string>& sets,
   RunServo(LoadScenario(scenario, sets), opt);
 }
 
+// results.csv, the campaign's record of runs made in other processes, as {column: numpy array}:
+// float64 for the numeric columns (empty cells NaN), str for the others (status, law, cause...).
 py::object ReadResults(const std::string& path) {
   const py::object csv = py::module_::import("csv");
   const py::object io = py::module_::import("io");
-  py::dict cols;
+  const py::object np = py::module_::import("numpy");
+  py::dict text;
   const py::object f = io.attr("open")(path, "r", py::arg("newline") = "");
-  for (const py::handle row : csv.attr("DictReader")(f)) {
+  const py::object reader = csv.attr("DictReader")(f);
+  for (const py::handle row : reader) {
     for (const auto& [k, v] : py::reinterpret_borrow<py::dict>(row)) {
-      if (!cols.contains(k)) cols[k] = py::list();
-      cols[k].cast<py::list>().append(v);
+      if (!text.contains(k)) text[k] = py::list();
+      text[k].cast<py::list>().append(v);
     }
   }
   f.attr("close")();
+  py::dict cols;
+  for (const auto& [k, v] : text) {
+    std::vector<double> numbers;
+    bool numeric = true, any = false;
+    for (const py::handle cell : v.cast<py::list>()) {
+      const std::string s = cell.cast<std::string>();
+      if (s.empty()) { numbers.push_back(NAN); continue; }
+      char* end = nullptr;
+      const double x = std::strtod(s.c_str(), &end);
+      if (*end != '\0') { numeric = false; break; }
+      numbers.push_back(x);
+      any = true;
+    }
+    cols[k] = numeric && any ? np.attr("array")(numbers, "float64") : np.attr("array")(v, "str");
+  }
   return cols;
 }
 
@@ -111,7 +130,7 @@ PyCampaignResult Campaign(const py::object& path, const py::object& out, int job
 void BindCampaign(py::module_& m) {
   py::class_<PyCampaignResult>(m, "CampaignResult", "A finished campaign")
       .def_readonly("summary", &PyCampaignResult::summary, "summary.json as a dict")
-      .def_readonly("results", &PyCampaignResult::results, "results.csv as {column: [str]}")
+      .def_readonly("results", &PyCampaignResult::results, "results.csv as {column: numpy array}: float64, or str")
       .def_readonly("out", &PyCampaignResult::out)
       .def_readonly("message", &PyCampaignResult::message, "the line `pmvs campaign` prints")
       .def_readonly("warnings", &PyCampaignResult::warnings)

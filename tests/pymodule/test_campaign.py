@@ -46,7 +46,9 @@ def test_a_cpp_law_campaign_is_the_cli_campaign(tmp_path):
     a, b = rows(tmp_path / "py" / "results.csv"), rows(tmp_path / "cli" / "results.csv")
     keys = ["run_id", "status", "iterations", "final_translation_mm", "final_rotation_deg"]
     assert [[x[k] for k in keys] for x in a] == [[x[k] for k in keys] for x in b]
-    assert r.results["run_id"] == [x["run_id"] for x in a]
+    assert r.results["run_id"].dtype == np.float64 and r.results["status"].dtype.kind == "U"
+    assert [int(x) for x in r.results["run_id"]] == [int(x["run_id"]) for x in a]
+    assert list(r.results["status"]) == [x["status"] for x in a]
 
 
 def test_a_python_law_campaign_runs_here_one_at_a_time(tmp_path):
