@@ -1,9 +1,11 @@
 # The convergence domain of discrete orthogonal moments (law dom, docs/direct_laws.md), from the
 # same 500 poses as convergence_domain.yaml (the same sampler, seed and scene: its shells of |dT|
-# and |dR|, natural texture, 320x240), on the gantry and the free camera, for the three families
-# (Tchebichef, Krawtchouk, Hahn), at the law's reference tuning (servo.dom defaults, with
-# servo.interaction: mean). 500 x 6 = 3000 runs, every gantry failure again on the free camera
-# (attribution: counterfactual). docs/results.md has its table.
+# and |dR|, natural texture, 320x240), at the law's reference tuning (servo.dom defaults, with
+# servo.interaction: mean): the reference family (Hahn) on the gantry and the free camera, and
+# the three families (Tchebichef, Krawtchouk, Hahn) on the free camera (the law alone; what the
+# 2-core machine had time for: add gantry variants with servo.dom.family for the others).
+# 500 x 4 = 2000 runs, every gantry failure again on the free camera (attribution:
+# counterfactual). docs/results.md has its table.
 name: domain_dom
 description: "success rate of dom (Tchebichef, Krawtchouk, Hahn) vs initial displacement, gantry and free camera"
 base: scenarios/paper_sim_6dof.yaml
@@ -21,10 +23,6 @@ sampler:
   rotation_deg: [0.0, 40.0]
 laws: [dom]
 variants:
-  - name: gantry_tchebichef
-    set: [servo.dom.family=tchebichef]
-  - name: gantry_krawtchouk
-    set: [servo.dom.family=krawtchouk]
   - name: gantry_hahn
     set: [servo.dom.family=hahn]
   - name: free_camera_tchebichef
