@@ -18,6 +18,18 @@
 #include "schema/yaml_fields.h"
 
 namespace pmvs::campaign {
+
+const std::vector<std::pair<std::string, SamplerKind>>& SamplerKindNames() {
+  static const std::vector<std::pair<std::string, SamplerKind>> names = {
+      {"random", SamplerKind::kRandom}, {"grid", SamplerKind::kGrid}, {"list", SamplerKind::kList}};
+  return names;
+}
+
+const std::vector<std::pair<std::string, Attribution>>& AttributionNames() {
+  static const std::vector<std::pair<std::string, Attribution>> names = {
+      {"inferred", Attribution::kInferred}, {"counterfactual", Attribution::kCounterfactual}};
+  return names;
+}
 namespace {
 
 namespace fs = std::filesystem;
@@ -95,7 +107,7 @@ std::string ResolveBase(const Context& ctx, const YAML::Node& node, const std::s
 
 // kind list: one shell of the listed poses (shells and per_shell follow from the list).
 void NormalizeSampler(SamplerConfig* s) {
-  if (s->kind != "list") return;
+  if (s->kind != SamplerKind::kList) return;
   s->shells = 1;
   s->per_shell = static_cast<int>(s->poses.size());
 }
@@ -169,14 +181,14 @@ CampaignConfig FromJson(const nlohmann::json& j) {
 }
 
 void Fields(FieldVisitor& v, SamplerConfig& s) {
-  v.OneOf("kind", s.kind, {"random", "grid", "list"});
+  v.Enum("kind", s.kind, SamplerKindNames());
   v.Int("shells", s.shells, 1, 1000);
   v.Int("per_shell", s.per_shell, 1, 1000000);
   v.Bool("farther_only", s.farther_only);
   v.ListOf("poses", s.poses, {}, [](FieldVisitor& item, std::array<double, 6>& p, std::size_t) {
     item.Numbers("", p.data(), 6, AnyFinite(), false);
   });
-  v.Check(s.kind != "list" || !s.poses.empty(), "poses",
+  v.Check(s.kind != SamplerKind::kList || !s.poses.empty(), "poses",
           "must list the poses of kind list, each [dT_x, dT_y, dT_z (m), dR_x, dR_y, dR_z (deg)]");
   v.Int("seed", s.seed, 0, INT32_MAX);
   Interval(v, "translation_m", s.translation_min_m, s.translation_max_m);
@@ -209,7 +221,7 @@ void Fields(FieldVisitor& v, CampaignConfig& c) {
   });
   SetList(v, "set", c.set);
   v.Struct("success", c.success);
-  v.OneOf("attribution", c.attribution, {"inferred", "counterfactual"});
+  v.Enum("attribution", c.attribution, AttributionNames());
   v.Int("max_iterations", c.max_iterations, 1, INT_MAX);
   v.Bool("keep_logs", c.keep_logs);
 }

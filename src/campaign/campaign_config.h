@@ -8,14 +8,18 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scenario/success_config.h"
 
 namespace pmvs::campaign {
 
+enum class SamplerKind { kRandom, kGrid, kList };
+const std::vector<std::pair<std::string, SamplerKind>>& SamplerKindNames();
+
 struct SamplerConfig {
-  std::string kind = "random";  // "random", "grid" or "list"
+  SamplerKind kind = SamplerKind::kRandom;
   int shells = 5;
   int per_shell = 10;
   std::uint64_t seed = 1;
@@ -40,6 +44,7 @@ std::string SuccessText(const SuccessConfig& s);
 // itself, or, for the runs of a robot other than the free camera, proved by running the same pose
 // on the free camera with the same law, tuning and scene (counterfactual).
 enum class Attribution { kInferred, kCounterfactual };
+const std::vector<std::pair<std::string, Attribution>>& AttributionNames();
 
 struct CampaignConfig {
   std::string name;
@@ -52,10 +57,7 @@ struct CampaignConfig {
   std::vector<Variant> variants = {Variant{}};
   std::vector<std::string> set;  // scenario overrides for every run
   SuccessConfig success;
-  std::string attribution = "inferred";  // "inferred" or "counterfactual"
-  Attribution attribution_mode() const {
-    return attribution == "counterfactual" ? Attribution::kCounterfactual : Attribution::kInferred;
-  }
+  Attribution attribution = Attribution::kInferred;
   std::optional<int> max_iterations;  // servo.max_iterations of every run
   bool keep_logs = false;             // keep each run's log.csv (summary.json is always kept)
   std::vector<std::string> sets;      // the campaign --set overrides applied (provenance only)

@@ -68,14 +68,14 @@ std::vector<PoseSample> SamplePoses(const SamplerConfig& s) {
       p.seed = static_cast<std::uint32_t>(h & 0x7fffffffu);
       double t_mag, r_mag;
       Eigen::Vector3d t_dir, r_dir;
-      if (s.kind == "list") {
+      if (s.kind == SamplerKind::kList) {
         const std::array<double, 6>& q = s.poses[i];
         t_dir = Eigen::Vector3d(q[0], q[1], q[2]);
         r_dir = Eigen::Vector3d(q[3], q[4], q[5]);
         t_mag = t_dir.norm(), r_mag = r_dir.norm();
         if (t_mag > 0) t_dir /= t_mag;
         if (r_mag > 0) r_dir /= r_mag;
-      } else if (s.kind == "random") {
+      } else if (s.kind == SamplerKind::kRandom) {
         std::mt19937_64 g(h);
         t_mag = sh.t_lo + (sh.t_hi - sh.t_lo) * Uniform(g);
         const double a = Uniform(g), b = Uniform(g);

@@ -10,6 +10,7 @@
 #include "campaign/campaign_plan.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "schema/fields.h"
 
 namespace pmvs::campaign {
 namespace {
@@ -227,7 +228,7 @@ nlohmann::json Summarize(const CampaignConfig& c, const std::vector<ResultRow>& 
            {{"text", SuccessText(c.success)},
             {"translation_mm", c.success.translation_mm},
             {"rotation_deg", c.success.rotation_deg}}},
-          {"attribution", c.attribution},
+          {"attribution", FieldVisitor::NameOf(c.attribution, AttributionNames())},
           {"interval", "Wilson score interval, 95 %"},
           {"runs_expected", expected},
           {"runs_done", rows.size()},

@@ -145,7 +145,7 @@ struct Counterfactuals {
 
 // A failed run of a robot other than the free camera, under attribution: counterfactual.
 bool NeedsCounterfactual(const CampaignConfig& c, const ResultRow& row) {
-  return c.attribution_mode() == Attribution::kCounterfactual && !row.success &&
+  return c.attribution == Attribution::kCounterfactual && !row.success &&
          row.robot != "free_camera" && row.status != "crashed";
 }
 

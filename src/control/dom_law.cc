@@ -29,7 +29,7 @@ namespace {
 
 // servo.dom (docs/direct_laws.md, "Reference tuning").
 struct DomParams {
-  std::string family = "hahn";  // or tchebichef, krawtchouk
+  DomFamily family = DomFamily::kHahn;
   int order_min = 4;
   int order_max = 8;
   int order_cap = 20;           // the most that stalls can raise order_max to
@@ -42,7 +42,7 @@ struct DomParams {
 };
 
 void Fields(FieldVisitor& v, DomParams& p) {
-  v.OneOf("family", p.family, {"tchebichef", "krawtchouk", "hahn"});
+  v.Enum("family", p.family, DomFamilyNames());
   v.Int("order_min", p.order_min, 1, 40);
   v.Int("order_max", p.order_max, 1, 40);
   v.Int("order_cap", p.order_cap, 1, 40);
@@ -68,7 +68,7 @@ class DomLaw : public ServoLaw {
  public:
   explicit DomLaw(const ServoConfig& c)
       : config_(c), p_(c.law_params.Get<DomParams>()), mask_(DofMask(c.dof)),
-        family_(ParseDomFamily(p_.family)) {}
+        family_(p_.family) {}
 
   void Teach(const GrayImage& desired, const Intrinsics& k, const Plane& plane) override {
     desired_ = desired;
@@ -158,7 +158,7 @@ class DomLaw : public ServoLaw {
   }
 
   nlohmann::json Summary() const override {
-    return {{"family", p_.family}, {"order_max_last", order_max_}, {"order_last", order_last_}};
+    return {{"family", FieldVisitor::NameOf(p_.family, DomFamilyNames())}, {"order_max_last", order_max_}, {"order_last", order_last_}};
   }
 
  private:

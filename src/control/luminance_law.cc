@@ -19,6 +19,15 @@
 namespace pmvs {
 namespace {
 
+enum class LuminanceMethod { kLevenbergMarquardt, kGaussNewton };
+
+const std::vector<std::pair<std::string, LuminanceMethod>>& LuminanceMethodNames() {
+  static const std::vector<std::pair<std::string, LuminanceMethod>> names = {
+      {"levenberg_marquardt", LuminanceMethod::kLevenbergMarquardt},
+      {"gauss_newton", LuminanceMethod::kGaussNewton}};
+  return names;
+}
+
 // servo.luminance: also the hybrid law's luminance phase.
 struct LuminanceParams {
   int border_px = 10;  // pixels ignored along the image border (the gradients need neighbours)
@@ -27,7 +36,7 @@ struct LuminanceParams {
   double tolerance = 2e-5;     // converged when the RMS intensity error (on [0, 1]) is below this
   int switch_iteration = 90;   // iteration at which mu goes from mu_initial to mu_final
   std::optional<double> gain;  // lambda of the luminance law; unset = servo.gain
-  std::string method = "levenberg_marquardt";  // or "gauss_newton"
+  LuminanceMethod method = LuminanceMethod::kLevenbergMarquardt;
 };
 
 void Fields(FieldVisitor& v, LuminanceParams& c) {
@@ -37,7 +46,7 @@ void Fields(FieldVisitor& v, LuminanceParams& c) {
   v.Int("switch_iteration", c.switch_iteration, 0, INT_MAX);
   v.Double("tolerance", c.tolerance, Positive());
   v.Double("gain", c.gain, Positive());
-  v.OneOf("method", c.method, {"levenberg_marquardt", "gauss_newton"});
+  v.Enum("method", c.method, LuminanceMethodNames());
 }
 
 class LuminanceLaw : public ServoLaw {
@@ -57,13 +66,7 @@ class LuminanceLaw : public ServoLaw {
 };
 
 LuminanceLaw::LuminanceLaw(const ServoConfig& c)
-    : config_(c), p_(c.law_params.Get<LuminanceParams>()), mask_(DofMask(c.dof)) {
-  const std::string& m = p_.method;
-  if (m != "levenberg_marquardt" && m != "gauss_newton") {
-    throw InputError("servo.luminance.method: '" + m +
-                     "' is not one of levenberg_marquardt, gauss_newton");
-  }
-}
+    : config_(c), p_(c.law_params.Get<LuminanceParams>()), mask_(DofMask(c.dof)) {}
 
 void LuminanceLaw::Teach(const GrayImage& desired, const Intrinsics& k, const Plane& plane) {
   const LuminanceFeature f = ComputeLuminance(desired, k, plane, p_.border_px);
@@ -86,7 +89,7 @@ ServoCommand LuminanceLaw::Step(const ServoFrame& f) {
     out.message = "non-finite intensities";
     return out;
   }
-  const bool lm = p_.method == "levenberg_marquardt";
+  const bool lm = p_.method == LuminanceMethod::kLevenbergMarquardt;
   const double mu = !lm ? 0.0 : (iterations_ < p_.switch_iteration ? p_.mu_initial : p_.mu_final);
   ++iterations_;
   const double lambda = p_.gain.value_or(ServoGain(config_, out.error_norm));

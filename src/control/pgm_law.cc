@@ -30,8 +30,16 @@ namespace pmvs {
 namespace {
 
 // servo.pgm (docs/direct_laws.md, "Reference tuning").
+enum class PgmSpread { kFixed, kExtended };
+
+const std::vector<std::pair<std::string, PgmSpread>>& PgmSpreadNames() {
+  static const std::vector<std::pair<std::string, PgmSpread>> names = {
+      {"fixed", PgmSpread::kFixed}, {"extended", PgmSpread::kExtended}};
+  return names;
+}
+
 struct PgmParams {
-  std::string spread = "extended";  // or "fixed"
+  PgmSpread spread = PgmSpread::kExtended;
   // Spreads as fractions of the image width (6.4 and 32 px at 640 x 480), so that a tuning holds
   // at every resolution: the fixed spread, the extended law's final one, and its first one.
   double lambda_g = 0.01;
@@ -51,7 +59,7 @@ struct PgmParams {
 };
 
 void Fields(FieldVisitor& v, PgmParams& p) {
-  v.OneOf("spread", p.spread, {"fixed", "extended"});
+  v.Enum("spread", p.spread, PgmSpreadNames());
   const Range fraction{0, 0.25, true, false, "must be a number in (0, 0.25] (of the image width)"};
   v.Double("lambda_g", p.lambda_g, fraction);
   v.Double("lambda_g_initial", p.lambda_g_initial, fraction);
@@ -63,7 +71,7 @@ void Fields(FieldVisitor& v, PgmParams& p) {
   v.Double("spread_gain", p.spread_gain, Positive());
   v.Double("tolerance", p.tolerance, Positive());
   v.Double("jacobian_refresh", p.jacobian_refresh, NonNegative());
-  v.Check(p.spread != "extended" || p.lambda_g_initial >= p.lambda_g, "lambda_g_initial",
+  v.Check(p.spread != PgmSpread::kExtended || p.lambda_g_initial >= p.lambda_g, "lambda_g_initial",
           "must be >= lambda_g for the extended spread");
 }
 
@@ -71,7 +79,7 @@ class PgmLaw : public ServoLaw {
  public:
   explicit PgmLaw(const ServoConfig& c)
       : config_(c), p_(c.law_params.Get<PgmParams>()), mask_(DofMask(c.dof)),
-        extended_(p_.spread == "extended") {}
+        extended_(p_.spread == PgmSpread::kExtended) {}
 
   void Teach(const GrayImage& desired, const Intrinsics& k, const Plane& plane) override {
     desired_ = desired;
@@ -142,7 +150,7 @@ class PgmLaw : public ServoLaw {
   std::vector<std::string> FeatureNames() const override { return {"lambda_g_px"}; }
 
   nlohmann::json Summary() const override {
-    return {{"spread", p_.spread},
+    return {{"spread", FieldVisitor::NameOf(p_.spread, PgmSpreadNames())},
             {"lambda_g_px", lambda_final_},
             {"lambda_g_initial_px", lambda_initial_},
             {"lambda_g_last_px", lambda_},

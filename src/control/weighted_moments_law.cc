@@ -36,11 +36,7 @@ void Fields(FieldVisitor& v, WeightedParams& w) {
 class WeightedMomentsLaw : public MomentFeatureLaw {
  public:
   explicit WeightedMomentsLaw(const ServoConfig& c)
-      : MomentFeatureLaw(c), p_(c.law_params.Get<WeightedParams>()) {
-    if (!(p_.K >= 0) || !std::isfinite(p_.K)) {
-      throw InputError("servo.weighted.K: must be a finite number >= 0 (0 = automatic)");
-    }
-  }
+      : MomentFeatureLaw(c), p_(c.law_params.Get<WeightedParams>()) {}
 
   nlohmann::json Summary() const override {
     nlohmann::json j = MomentFeatureLaw::Summary();

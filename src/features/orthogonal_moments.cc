@@ -116,11 +116,11 @@ double HahnScale(double s, int N, double xc) {
 
 }  // namespace
 
-DomFamily ParseDomFamily(const std::string& name) {
-  if (name == "tchebichef") return DomFamily::kTchebichef;
-  if (name == "krawtchouk") return DomFamily::kKrawtchouk;
-  if (name == "hahn") return DomFamily::kHahn;
-  throw InputError("servo.dom.family: '" + name + "' is not one of tchebichef, krawtchouk, hahn");
+const std::vector<std::pair<std::string, DomFamily>>& DomFamilyNames() {
+  static const std::vector<std::pair<std::string, DomFamily>> names = {
+      {"tchebichef", DomFamily::kTchebichef}, {"krawtchouk", DomFamily::kKrawtchouk},
+      {"hahn", DomFamily::kHahn}};
+  return names;
 }
 
 const char* DomFamilyName(DomFamily f) {

@@ -20,8 +20,8 @@ namespace pmvs {
 
 enum class DomFamily { kTchebichef, kKrawtchouk, kHahn };
 
-// "tchebichef", "krawtchouk", "hahn"; InputError naming servo.dom.family otherwise.
-DomFamily ParseDomFamily(const std::string& name);
+// The families' names ("tchebichef", "krawtchouk", "hahn"), for the schema (servo.dom.family).
+const std::vector<std::pair<std::string, DomFamily>>& DomFamilyNames();
 const char* DomFamilyName(DomFamily f);
 
 // One axis's parameters: Krawtchouk's p in (0, 1), Hahn's alpha, beta >= 0 (weight

@@ -12,6 +12,12 @@
 #include "schema/fields.h"
 
 namespace pmvs {
+
+const std::vector<std::pair<std::string, LightingKind>>& LightingKindNames() {
+  static const std::vector<std::pair<std::string, LightingKind>> names = {
+      {"step", LightingKind::kStep}, {"ramp", LightingKind::kRamp}, {"sine", LightingKind::kSine}};
+  return names;
+}
 namespace {
 
 // Gains multiply the model's original colours (kept at construction), so teach and run lighting
@@ -184,7 +190,7 @@ void LightingSchedule::ApplyWorld(mjModel* m, mjData* d, double t, const Texture
     if (t < e.start_s) continue;
     const bool ended = e.end_s && t >= *e.end_s;
     double w = 1.0;
-    if (e.kind == "ramp") {
+    if (e.kind == LightingKind::kRamp) {
       const double len = e.end_s ? *e.end_s - e.start_s : 0.0;
       w = len > 0 ? std::clamp((t - e.start_s) / len, 0.0, 1.0) : 1.0;  // held after end_s
     } else if (ended) {
@@ -192,7 +198,7 @@ void LightingSchedule::ApplyWorld(mjModel* m, mjData* d, double t, const Texture
     }
     std::vector<int> ids = Targets(e);
     if (ids.empty()) ids.push_back(mj_name2id(m, mjOBJ_LIGHT, e.light.c_str()));
-    for (int l : ids) Accumulate(e, l, w, e.kind == "sine", t, &s);
+    for (int l : ids) Accumulate(e, l, w, e.kind == LightingKind::kSine, t, &s);
   }
   Write(m, d, s);
 }
@@ -210,12 +216,12 @@ void LightFields(FieldVisitor& v, LightingEvent& e, bool timed) {
   if (timed) {
     v.Double("start_s", e.start_s, NonNegative());
     v.Double("end_s", e.end_s, NonNegative());
-    v.OneOf("kind", e.kind, {"step", "ramp", "sine"});
+    v.Enum("kind", e.kind, LightingKindNames());
     v.Double("frequency_hz", e.frequency_hz, NonNegative());
     v.Double("amplitude", e.amplitude, NonNegative());
     v.Check(!e.end_s || *e.end_s > e.start_s, "end_s", "must be later than start_s");
-    v.Check(e.kind != "ramp" || e.end_s, "end_s", "a ramp needs end_s");
-    v.Check(e.kind != "sine" || e.frequency_hz > 0, "frequency_hz",
+    v.Check(e.kind != LightingKind::kRamp || e.end_s, "end_s", "a ramp needs end_s");
+    v.Check(e.kind != LightingKind::kSine || e.frequency_hz > 0, "frequency_hz",
             "a sine needs frequency_hz > 0");
   }
   v.Check(e.diffuse || e.ambient || e.specular || e.position || e.direction, "",

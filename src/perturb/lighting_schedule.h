@@ -3,6 +3,8 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace pmvs {
 
@@ -11,11 +13,14 @@ namespace pmvs {
 // from the model's values at start_s to these at end_s; sine: gain(t) = g (1 + amplitude
 // sin(2 pi frequency_hz (t - start_s))) between start_s and end_s. teach_lighting's events have no
 // times: they apply to the desired image.
+enum class LightingKind { kStep, kRamp, kSine };
+const std::vector<std::pair<std::string, LightingKind>>& LightingKindNames();
+
 struct LightingEvent {
   std::string light = "all";  // a light's name in the model, "all", "headlight" or "ambient"
   double start_s = 0.0;
   std::optional<double> end_s;
-  std::string kind = "step";  // "step", "ramp" or "sine"
+  LightingKind kind = LightingKind::kStep;
   std::optional<Eigen::Vector3d> diffuse;
   std::optional<Eigen::Vector3d> ambient;
   std::optional<Eigen::Vector3d> specular;

@@ -12,6 +12,13 @@
 #include "schema/fields.h"
 
 namespace pmvs {
+
+const std::vector<std::pair<std::string, OccluderShape>>& OccluderShapeNames() {
+  static const std::vector<std::pair<std::string, OccluderShape>> names = {
+      {"box", OccluderShape::kBox}, {"sphere", OccluderShape::kSphere},
+      {"cylinder", OccluderShape::kCylinder}};
+  return names;
+}
 namespace {
 
 const double kHidden[3] = {0.0, 0.0, -1000.0};  // far beyond zfar, below the floor
@@ -73,9 +80,9 @@ OccluderSet::OccluderSet(const std::vector<Occluder>& occluders, mjModel* m)
   for (size_t i = 0; i < occluders.size(); ++i) {
     const Occluder& o = occluders[i];
     const int g = geom_[i];
-    m->geom_type[g] = o.shape == "sphere"     ? mjGEOM_SPHERE
-                      : o.shape == "cylinder" ? mjGEOM_CYLINDER
-                                              : mjGEOM_BOX;
+    m->geom_type[g] = o.shape == OccluderShape::kSphere     ? mjGEOM_SPHERE
+                      : o.shape == OccluderShape::kCylinder ? mjGEOM_CYLINDER
+                                                            : mjGEOM_BOX;
     for (int c = 0; c < 3; ++c) m->geom_size[3 * g + c] = o.size(c);
     for (int c = 0; c < 4; ++c) m->geom_rgba[4 * g + c] = static_cast<float>(o.rgba(c));
     m->geom_rbound[g] = o.size.norm();
@@ -121,7 +128,7 @@ void WaypointFields(FieldVisitor& v, std::vector<OccluderWaypoint>& path, std::s
 }
 
 void OccluderFields(FieldVisitor& v, Occluder& o) {
-  v.OneOf("shape", o.shape, {"box", "sphere", "cylinder"});
+  v.Enum("shape", o.shape, OccluderShapeNames());
   v.Vector("size", o.size, Positive());
   v.Vector("rgba", o.rgba, Fraction());
   ListRule waypoints;

@@ -203,7 +203,7 @@ perturbations:
 )";
   const Perturbations p = ParseScenario(yaml, "x.yaml").perturbations;
   ASSERT_EQ(p.lighting.size(), 2u);
-  EXPECT_EQ(p.lighting[0].kind, "ramp");
+  EXPECT_EQ(p.lighting[0].kind, LightingKind::kRamp);
   EXPECT_DOUBLE_EQ(*p.lighting[0].end_s, 3);
   EXPECT_TRUE(p.lighting[1].diffuse->isApprox(Eigen::Vector3d::Ones()));
   ASSERT_EQ(p.teach_lighting.size(), 1u);
