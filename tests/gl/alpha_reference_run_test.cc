@@ -53,7 +53,7 @@ TEST(AlphaReferenceRun, ViSPsThresholdOnTheSmallTargetFallsBackToHalfTurn) {
   const test::RunOutcome o = test::RunQuiet(s, "alpha_ref_visp");
   const nlohmann::json summary = nlohmann::json::parse(test::Slurp(o.dir + "/summary.json"));
   EXPECT_EQ(summary["law_details"]["alpha"]["effective"], "half_turn");
-  EXPECT_EQ(summary["alpha"], "full_turn_visp");
+  EXPECT_EQ(summary["law_details"]["alpha"]["mode"], "full_turn_visp");
   ASSERT_EQ(summary["warnings"].size(), 1u);
   EXPECT_NEAR(FirstAlphaErrorDeg(o.dir), 20, 1.0);
   EXPECT_TRUE(summary["success"].get<bool>()) << o.status;
