@@ -78,7 +78,12 @@ set_tests_properties(moments.kernel_symbols PROPERTIES LABELS "unit;math" SKIP_R
 add_test(NAME python_report_code
   COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
 add_test(NAME results_md_is_current COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/results --check)
-set_tests_properties(python_report_code results_md_is_current PROPERTIES LABELS "unit;python"
+# Every committed results file records the behaviour fingerprint of the code that made it
+# (scripts/provenance, docs/results.md "Results that cannot go stale"): a change of behaviour makes
+# this fail until the results are regenerated (or shown unaltered and their provenance rewritten).
+add_test(NAME results_provenance_is_current
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/provenance check --pmvs $<TARGET_FILE:pmvs>)
+set_tests_properties(python_report_code results_md_is_current results_provenance_is_current PROPERTIES LABELS "unit;python"
   ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
 
 # tests/pymodule: pytest tests of the Python module (`import pmvs`, docs/python.md) against the

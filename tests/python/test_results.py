@@ -49,11 +49,16 @@ def test_before_causes_count_every_failure_of_the_first_campaign():
             assert counts["robot"] == e["statuses"]["joint_limit"]
 
 
-def test_every_robustness_row_is_in_the_table():
+def test_every_robustness_row_is_in_the_tables():
     data = R.load()
-    table = R.table_robustness(data)
+    detail = R.table_robustness(data)
+    laws = R.table_robustness_laws(data)
+    header = laws.splitlines()[0]
     for r in data["robustness"]:
-        assert "| `%s` | " % r["scenario"] in table
+        assert "| `%s` | " % r["scenario"] in laws
+        assert "| %s |" % r["law"] in header or "| %s" % r["law"] in header
+        if r["law"] == "moments":
+            assert "| `%s` | " % r["scenario"] in detail
 
 
 def test_values_substitute_and_unknown_names_fail():
