@@ -35,7 +35,14 @@ class Session {
     }
     frames_ = frames;
   }
-  ~Session() { Close(); }
+  // A run that cannot be written out at the end (a full disk) must not end the interpreter:
+  // close() raises it; the destructor, which must not throw, drops it.
+  ~Session() {
+    try {
+      Close();
+    } catch (...) {
+    }
+  }
 
   py::tuple Reset(const py::object& seed, const py::object& options) {
     const ScopedMujocoHandlers mujoco_handlers;
@@ -102,8 +109,8 @@ class Session {
 
   void Close() {
     if (s_) {
-      s_->Finish();
-      s_.reset();
+      std::unique_ptr<ServoSession> s = std::move(s_);  // closed once, even if Finish throws
+      s->Finish();
     }
     if (!scratch_.empty()) {
       std::error_code ec;

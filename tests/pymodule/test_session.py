@@ -70,11 +70,14 @@ def test_a_non_finite_twist_stops_the_run_and_is_not_sent(tmp_path):
         assert terminated and not truncated
         assert info["status"] == "non_finite"
         assert s.summary["final_pose_error"]["translation_norm_mm"] == pytest.approx(before)
+        import json
+        written = json.loads((tmp_path / "nan" / "summary.json").read_text())
+        assert written["status"] == "non_finite" and written["iterations"] == 0
         with pytest.raises(RuntimeError, match="call reset"):
             s.step([0] * 6)
+        s.reset()
         with pytest.raises(ValueError, match="6 numbers"):
-            s.reset() and s.step([0] * 5)
-    assert (tmp_path / "nan" / "summary.json").exists()
+            s.step([0] * 5)
 
 
 def test_max_iterations_truncates_and_closing_early_interrupts(tmp_path):
