@@ -274,7 +274,8 @@ TEST(ScenarioParseTest, DeprecatedMomentKeysReadIntoTheMomentsBlock) {
             std::string::npos) << warnings;
   EXPECT_NE(warnings.find("servo.black_level is deprecated"), std::string::npos);
   // The defaults, without the block: full-turn alpha, no mask, no compensation.
-  const MomentParams& d = ParseScenario("", "d.yaml").servo.law_params.Get<MomentParams>();
+  const Scenario defaults = ParseScenario("", "d.yaml");
+  const MomentParams& d = defaults.servo.law_params.Get<MomentParams>();
   EXPECT_EQ(d.alpha, AlphaMode::kFullTurn);
   EXPECT_DOUBLE_EQ(d.black_level, 0);
   EXPECT_FALSE(d.intensity_compensation);
