@@ -167,15 +167,17 @@ ServoCommand MomentFeatureLaw::Step(const ServoFrame& f) {
     out.diagnostics << (t.other_branch ? 1 : 0), t.threshold, t.turned[0], t.turned[1], t.turned[2],
         t.turned[3];
   }
-  Eigen::MatrixXd L = s_star_.L;
+  // L_ is the matrix of this step, kept for InteractionMatrix(); assigned in place, so the frame
+  // loop allocates nothing for it after the first frame.
+  Eigen::MatrixXd& L = L_;
   if (config_.interaction == Interaction::kCurrent) L = s.L;
-  if (config_.interaction == Interaction::kMean) L = 0.5 * (s.L + s_star_.L);
+  else if (config_.interaction == Interaction::kMean) L = 0.5 * (s.L + s_star_.L);
+  else L = s_star_.L;
   if (!out.e.allFinite() || !L.allFinite()) {
     out.status = LawStatus::kNonFinite;
     out.message = "non-finite features or interaction matrix";
     return out;
   }
-  L_ = L;
   const TwistSolution sol = SolveTwist(L, out.e, mask_, ServoGain(config_, out.error_norm));
   out.condition = sol.condition;
   if (sol.singular) {
