@@ -59,8 +59,9 @@ pmvs_sources(PMVS_MATH_SRC core moments features)
 # own flags; -ffp-contract=off so that no compiler-made FMA changes the canonical order. On other
 # CPUs than x86-64 only the scalar set is built.
 set(_k ${CMAKE_CURRENT_SOURCE_DIR}/src/moments)
-set_source_files_properties(${_k}/kernels_scalar.cc
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/core/dark_background.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set(_c ${CMAKE_CURRENT_SOURCE_DIR}/src/core)
+set_source_files_properties(${_k}/kernels_scalar.cc ${_c}/dark_background.cc
+  ${_c}/plane_raster_scalar.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   set(PMVS_X86_KERNELS ON)
   # GCC 12 warns inside its own avx512fintrin.h (_mm512_extractf64x4_pd's undefined source).
@@ -71,12 +72,18 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
     COMPILE_OPTIONS "-mavx2;-mfma;-mavx512f;-mavx512bw;-ffp-contract=off;${_k512_warn}")
   set_source_files_properties(${_k}/kernels_avx512_vnni.cc PROPERTIES
     COMPILE_OPTIONS "-mavx2;-mfma;-mavx512f;-mavx512bw;-mavx512vnni;-ffp-contract=off;${_k512_warn}")
+  # The plane raster's row loops (src/core/plane_raster_kernels.h), bit-identical like the above.
+  set_source_files_properties(${_c}/plane_raster_avx2.cc PROPERTIES
+    COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=off")
+  set_source_files_properties(${_c}/plane_raster_avx512.cc PROPERTIES
+    COMPILE_OPTIONS "-mavx2;-mfma;-mavx512f;-ffp-contract=off;${_k512_warn}")
   # The direct laws' filter and projection loops (src/features/dense_kernels.h).
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/features/kernels_avx2_dense.cc
     PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
 else()
   list(REMOVE_ITEM PMVS_MATH_SRC ${_k}/kernels_avx2.cc ${_k}/kernels_avx512_bw.cc
-    ${_k}/kernels_avx512_vnni.cc ${CMAKE_CURRENT_SOURCE_DIR}/src/features/kernels_avx2_dense.cc)
+    ${_k}/kernels_avx512_vnni.cc ${CMAKE_CURRENT_SOURCE_DIR}/src/features/kernels_avx2_dense.cc
+    ${_c}/plane_raster_avx2.cc ${_c}/plane_raster_avx512.cc)
 endif()
 add_library(pmvs_math STATIC ${PMVS_MATH_SRC})
 if(PMVS_X86_KERNELS)

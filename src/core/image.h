@@ -8,6 +8,8 @@ namespace pmvs {
 
 // Gray image of floats, values in whatever scale the producer states (0..255 from renderers).
 using GrayImage = Eigen::Array<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+// Metric depth along the optical axis (z in the CV camera frame), metres, row 0 at the top.
+using DepthImage = GrayImage;
 // 8-bit gray image.
 using Gray8Image = Eigen::Array<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 // 8-bit gray pixels owned by someone else (a numpy array: python/py_common.h), read in place.

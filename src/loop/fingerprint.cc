@@ -11,6 +11,7 @@
 
 #include "control/servo_law.h"
 #include "core/error.h"
+#include "loop/servo_plant.h"
 #include "loop/servo_run.h"
 #include "perturb/perturbation_engine.h"
 #include "robot/robot_model.h"
@@ -68,9 +69,11 @@ struct ScratchFolder {
   std::string path;
 };
 
-// The far-ish pose every fingerprint run starts from: 6 DOF, |dT| = 63 mm, |dR| = 14 deg.
+// The far-ish pose every fingerprint run starts from: 6 DOF, |dT| = 63 mm, |dR| = 14 deg. The
+// laws run on the reference renderer (camera.raster: reference, core/plane_warp.h), so that a
+// law's entry moves with the law alone; the fast renderer has its own entry (robot:raycast).
 const std::vector<std::string> kRaycastRun = {
-    "robot.model=raycast",       "texture=textures/natural.png",
+    "robot.model=raycast",       "camera.raster=reference",   "texture=textures/natural.png",
     "camera.width=160",          "camera.height=120",
     "servo.moments.alpha=full_turn",     "servo.luminance.gain=30",
     "servo.max_iterations=150",  "initial.translation_m=[0.03,-0.02,0.05]",
@@ -97,6 +100,30 @@ std::string RunHash(const std::vector<std::string>& sets, const std::string& dir
   h.Add(r.summary["failure"]["cause_inferred"].get<std::string>());
   h.Add(r.summary["success"].get<bool>() ? "1" : "0");
   h.Add(r.summary["law_details"].dump());
+  return h.Hex();
+}
+
+// The ray-cast plant with its own renderer (core/plane_raster.h), without a law: what it renders
+// and where it moves under a fixed twist sequence.
+std::string RaycastHash() {
+  const Scenario s = LoadDefaultScenario(
+      {"robot.model=raycast", "texture=textures/natural.png", "camera.width=160",
+       "camera.height=120", "initial.translation_m=[0.03,-0.02,0.05]",
+       "initial.rotation_deg=[6,-5,11]"});
+  std::unique_ptr<ServoPlant> plant = MakeServoPlant(s);
+  plant->PlaceCamera(plant->world_T_target() * InitialTargetPose(s).inverse());
+  Hash h;
+  for (int i = 0; i < 12; ++i) {
+    Vector6d v;
+    const double t = 0.5 * i;
+    v << 0.2 * std::sin(t), -0.15 * std::cos(0.7 * t), 0.4 * std::sin(0.3 * t), 0.5 * std::sin(t),
+        -0.4, 0.9 * std::cos(t);
+    plant->Move(v, 1.0 / s.camera.rate_hz);
+    const GrayImage image = plant->RenderGray();
+    for (Eigen::Index k = 0; k < image.size(); ++k) h.Add(static_cast<double>(image.data()[k]));
+    const Eigen::Isometry3d T = plant->CameraPose();
+    for (int k = 0; k < 3; ++k) h.Add(T.translation()(k));
+  }
   return h.Hex();
 }
 
@@ -200,6 +227,7 @@ nlohmann::json BehaviourFingerprint() {
   for (const RobotModelInfo& robot : RobotModelRegistry()) {
     entries["robot:" + robot.name] = RobotHash(robot);
   }
+  entries["robot:raycast"] = RaycastHash();
   entries["world"] = WorldPerturbationHash();
   return {{"version", kVersion}, {"entries", entries}};
 }

@@ -3,12 +3,15 @@
 // a 64-bit hash of what it produced. A results file records the fingerprint of the code that made
 // it (its provenance.json); a test fails when the code's fingerprint has moved since, so results
 // are regenerated, or the change is shown not to alter them, before they can go stale.
-//   law:NAME         every registered law through RunServo on the ray-cast plant (160x120, 150
-//                    frames from a far pose): log.csv and the verdict
+//   law:NAME         every registered law through RunServo on the ray-cast plant with its
+//                    reference renderer (160x120, 150 frames from a far pose): log.csv and the
+//                    verdict
 //   sensor           the moments law with every sensor, exposure, calibration and command-rate
 //                    perturbation on, on the same plant
 //   robot:NAME       every MuJoCo robot model moved by a fixed twist sequence, without rendering:
 //                    camera poses, joints and twist tracking
+//   robot:raycast    the ray-cast plant with its fast renderer (core/plane_raster.h): its images
+//                    and poses under a fixed twist sequence
 // Numbers are hashed at 9 significant digits, so that the last bits of a libm call cannot move it;
 // `pmvs fingerprint` runs it with the scalar kernels (the moment kernels of every SIMD set are
 // bit-identical, core/simd_dispatch.h, but the dense laws' AVX2 filters round differently).

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/plane_raster.h"
 #include "core/plane_warp.h"
 #include "io/image_io.h"
 #include "scenario/scenario_poses.h"
@@ -17,6 +18,8 @@ class RaycastPlant : public ServoPlant {
   explicit RaycastPlant(const Scenario& s)
       : texture_(RgbToGray(ReadTexturePng(s.texture))),
         texture_width_(s.target.size_m),
+        raster_(texture_, texture_width_),
+        reference_(s.camera.raster == CameraConfig::Raster::kReference),
         world_T_target_(BodyToCvTarget(TargetWorldPose(s))),
         max_linear_(s.robot.max_linear_speed),
         max_angular_(s.robot.max_angular_speed) {
@@ -27,6 +30,10 @@ class RaycastPlant : public ServoPlant {
     opt_.width = s.camera.width;
     opt_.height = s.camera.height;
     opt_.supersample = kSupersample;
+    raster_opt_.width = s.camera.width;
+    raster_opt_.height = s.camera.height;
+    raster_opt_.supersample = kSupersample;
+    raster_opt_.threads = s.camera.threads;
   }
 
   const Intrinsics& intrinsics() const override { return k_; }
@@ -37,7 +44,10 @@ class RaycastPlant : public ServoPlant {
     speed_ = 0;
   }
   GrayImage RenderGray() override {
-    return WarpPlane(texture_, texture_width_, TargetInCamera(), k_, opt_);
+    if (reference_) return WarpPlane(texture_, texture_width_, TargetInCamera(), k_, opt_);
+    GrayImage image;
+    raster_.Render(TargetInCamera(), k_, raster_opt_, &image);
+    return image;
   }
   RgbImage RenderRgb() override {
     const GrayImage g = RenderGray();
@@ -80,12 +90,18 @@ class RaycastPlant : public ServoPlant {
     e.ApplyWorld(nullptr, nullptr, time_);
   }
   std::string RendererDescription() const override {
-    return "ray-cast plane (core/plane_warp, 2 x 2 supersampling; no GL)";
+    if (reference_) return "ray-cast plane (core/plane_warp, 2 x 2 supersampling; no GL)";
+    return "ray-cast plane (core/plane_raster, " + std::string(SimdPathName(ActiveSimdPath())) +
+           ", 2 x 2 supersampling, trilinear mipmaps, " + std::to_string(raster_opt_.threads) +
+           (raster_opt_.threads == 1 ? " thread" : " threads") + "; no GL)";
   }
 
  private:
   GrayImage texture_;
   double texture_width_;
+  PlaneRaster raster_;
+  bool reference_;
+  PlaneRasterOptions raster_opt_;
   Eigen::Isometry3d world_T_target_;
   Eigen::Isometry3d world_T_camera_ = Eigen::Isometry3d::Identity();
   Intrinsics k_;

@@ -4,7 +4,7 @@
 //   MuJoCo (loop/mujoco_plant.h)  robot.model gantry or free_camera: the MJCF scene, rendered off
 //                                 screen with OSMesa or EGL, the robot moved by MuJoCo;
 //   ray-cast (loop/raycast_plant.h) robot.model raycast: the textured plane alone, ray-cast on the
-//                                 CPU (core/plane_warp.h), the camera moved exactly by the twist;
+//                                 CPU (core/plane_raster.h), the camera moved exactly by the twist;
 //                                 no MuJoCo model and no GL (an idealised renderer: no lights,
 //                                 shading or anti-aliasing beyond supersampling).
 #pragma once

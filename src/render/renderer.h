@@ -21,9 +21,6 @@ struct RenderOptions {
   GlBackend backend = GlBackend::kOsmesa;
 };
 
-// Metric depth along the optical axis (z in the CV camera frame), metres, row 0 at the top.
-using DepthImage = GrayImage;
-
 // Pinhole intrinsics of MuJoCo camera `cam` rendered at width x height: fy = (H/2)/tan(fovy/2),
 // fx = fy, and the principal point at ((W-1)/2, (H-1)/2) with pixel centres at integer u, v, as
 // measured by tests/gl/projection_test.cc (OpenGL's image centre lies on a pixel corner at W/2 in

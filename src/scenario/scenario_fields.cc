@@ -28,6 +28,9 @@ void Fields(FieldVisitor& v, CameraConfig& c) {
   v.Double("rate_hz", c.rate_hz, Positive());
   v.Int("msaa", c.msaa, 0, 16);
   v.OneOf("gl", c.gl, {"", "osmesa", "egl"});
+  v.Enum("raster", c.raster,
+         {{"simd", CameraConfig::Raster::kSimd}, {"reference", CameraConfig::Raster::kReference}});
+  v.Int("threads", c.threads, 1, 256);
 }
 
 void Fields(FieldVisitor& v, TargetConfig& t) {

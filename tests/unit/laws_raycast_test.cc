@@ -89,15 +89,24 @@ TEST(LawsRaycastStatus, TheDofMaskKeepsTheOtherDofStill) {
   EXPECT_LT(std::abs(o.r_deg(0)) + std::abs(o.r_deg(1)), 1e-9);
 }
 
-// World-side perturbations need the MuJoCo world: refused with the key; sensor ones run.
+// World-side perturbations need the MuJoCo world: each is refused with its key (none is modelled
+// on this plant; docs/robot_models.md); sensor ones run.
 TEST(LawsRaycastStatus, WorldPerturbationsAreRefusedAndSensorOnesRun) {
-  try {
-    test::RunQuiet(Raycast({"perturbations.occluders=[{shape: sphere, size: [0.02, 0.02, 0.02], "
-                            "path: [{t_s: 0, position_m: [0, 0, 0.4]}]}]"}),
-                   "raycast_occluder");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("perturbations.occluders"), std::string::npos) << e.what();
+  const std::pair<const char*, const char*> world[] = {
+      {"perturbations.occluders", "[{shape: sphere, size: [0.02, 0.02, 0.02], path: [{t_s: 0, "
+                                  "position_m: [0, 0, 0.4]}]}]"},
+      {"perturbations.lighting", "[{light: key, start_s: 0.5, end_s: 1.5, diffuse: 0.6}]"},
+      {"perturbations.teach_lighting", "[{light: key, diffuse: 0.75}]"},
+      {"perturbations.material", "{specular: 0.5, shininess: 0.3}"},
+      {"perturbations.static_occlusion", "[{rect_uv: [0.1, 0.1, 0.3, 0.4], gray: 40}]"},
+  };
+  for (const auto& [key, value] : world) {
+    try {
+      test::RunQuiet(Raycast({std::string(key) + "=" + value}), "raycast_world");
+      ADD_FAILURE() << key << ": no error";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
   }
   const test::RunOutcome o = test::RunQuiet(
       Raycast({"perturbations.sensor={noise_sigma: 2, seed: 3}", "servo.moments.black_level=4",
