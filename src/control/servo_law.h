@@ -1,7 +1,9 @@
 // The servo-law plugin interface. A law is taught the desired image, then turns each camera image
 // into a camera twist v_c (CV camera frame, docs/domain.md, "Frames"). Laws are listed in
-// control/law_list.inc; adding one is one file, one line there and one test. The run loop installs
-// the chosen law's output as MuJoCo's mjcb_control (robot/control_callback.h).
+// control/law_list.inc; adding one is one file, one line there and one test. The run loop hands
+// each twist to the robot model (robot/robot_model.h, Move): the MuJoCo robots map it to joint
+// velocities at every physics step through mjcb_control (robot/control_callback.h), the ray-cast
+// plant moves the camera by it exactly.
 #pragma once
 #include <Eigen/Core>
 #include <functional>

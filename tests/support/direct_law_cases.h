@@ -1,5 +1,5 @@
 // The direct laws at their reference tunings (docs/direct_laws.md), as `--set` lines on the default
-// scenario: the cases that tests/unit/direct_laws_cpu_test.cc (ray-cast loop) and
+// scenario: the cases that tests/unit/direct_laws_raycast_test.cc (ray-cast loop) and
 // tests/gl/direct_laws_run_test.cc (MuJoCo) run from the paper's 6-DOF pose.
 #pragma once
 #include <string>
