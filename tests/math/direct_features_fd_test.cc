@@ -6,6 +6,11 @@
 //   - the photometric Gaussian mixture at spreads the laws use (servo.pgm's final 0.01 of the
 //     width is 1.6 px at 160 x 120, 3.2 px here; the extended law passes larger ones on its way),
 //     with its own column dG / dlambda against (G(lambda + d) - G(lambda - d)) / (2 d);
+//   - the mixture's vz column alone at the pgm law's two spreads at 320 x 240 (servo.pgm's
+//     lambda_g 0.01 and lambda_g_initial 0.05 of the width: 3.2 and 16 px), against central
+//     differences of renders 1 cm either side along the optical axis, to 1.5 % of the difference
+//     quotient (docs/direct_laws.md, "The peer implementation's mixture": the column that an
+//     interaction matrix without the density term gets wrong by 4-24 %);
 //   - the discrete orthogonal moments of each family at the orders the order strategy uses
 //     (servo.dom: order_min 4 to order_max 8, and the cap 20 that stalls raise it to), the
 //     family's parameters placed from the image at P and held for P +- v dt.
@@ -103,6 +108,32 @@ TEST_P(MixtureFd, InteractionAndSpreadColumnMatchFiniteDifferences) {
 INSTANTIATE_TEST_SUITE_P(Poses, MixtureFd,
                          ::testing::Combine(::testing::Values(0, 1, 2),
                                             ::testing::Values(1.6, 3.3, 7.7)));
+
+// The vz column at 1 cm: |fd - L_vz| / |fd|, the whole column's relative error.
+class MixtureVzFd : public ::testing::TestWithParam<double> {};
+
+TEST_P(MixtureVzFd, VzColumnMatchesRendersAlongTheOpticalAxis) {
+  const double lambda = GetParam();
+  const Eigen::Isometry3d c_T_o = Case(0).c_T_o;  // parallel, Z = 0.8 m
+  const MixtureGrid grid = MakeMixtureGrid(320, 240, 10, MixtureGridStep(lambda));
+  const MixtureJet j = ComputeMixtureJet(Render(c_T_o), kK, PlaneFromPose(c_T_o), lambda, grid);
+  MixtureWorkspace ws;
+  auto G = [&](double dz) {
+    Vector6d v = Vector6d::Zero();
+    v(2) = 1;
+    Eigen::VectorXd g;
+    MixtureValues(Render(MoveCamera(c_T_o, v, dz)), lambda, grid, ws, g);
+    return g;
+  };
+  const double dz = 0.01;
+  const Eigen::VectorXd fd = (G(dz) - G(-dz)) / (2 * dz);
+  const double err = (fd - j.L.col(2)).norm() / fd.norm();
+  std::printf("[fd] pgm vz column, lambda %.1f px (%d samples), +-1 cm: %.3f %%\n", lambda,
+              grid.size(), 100 * err);
+  EXPECT_LT(err, 0.015);
+}
+
+INSTANTIATE_TEST_SUITE_P(Spreads, MixtureVzFd, ::testing::Values(3.2, 16.0));
 
 class DomFd : public ::testing::TestWithParam<std::tuple<int, DomFamily, int>> {};
 
