@@ -6,16 +6,24 @@
 // the current depth from an RGB-D camera: here the simulator's plane).
 // The paper's strategies (docs/direct_laws.md, "The order strategy", "Parameters from the image"):
 //   - the order rises from order_min to order_max as the mean squared intensity error e falls:
-//       order = round(order_min + (order_max - order_min) t),
-//       t = 1 / (1 + (e / eps) (e - eps) / (e0 - eps)),  e0 the first frame's error;
+//       order = round(order_min + (order_max - order_min) t),  e0 the first frame's error,
+//       t = 1 / (1 + (e / eps) (e - eps) / (e0 - eps))   (order_schedule: rational), or
+//       t = exp(-10 e / (e0 - e)), e at most e0          (order_schedule: exponential);
 //     when e stalls (|de / d2e| < stall_ratio over the last three frames) order_max grows by
 //     order_growth, up to order_cap;
 //   - Krawtchouk's p and Hahn's alpha, beta are placed from the centroid and the spread of the
 //     current and the taught image at every frame.
+// polarity: inverted takes the moments and places the parameters on 1 - I / 255, the public
+// implementation's gray, instead of I / 255 (docs/direct_laws.md, "Polarity"); the error, the
+// stop rules and m00 stay on I. preset: a named set of the order, gain and schedule keys
+// (docs/direct_laws.md, "Presets"); keys given beside it override its values.
 #include <algorithm>
 #include <climits>
 #include <cmath>
 #include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "control/dense_step.h"
 #include "control/servo_law.h"
@@ -27,8 +35,33 @@
 namespace pmvs {
 namespace {
 
-// servo.dom (docs/direct_laws.md, "Reference tuning").
+enum class DomPolarity { kDirect, kInverted };
+enum class DomSchedule { kRational, kExponential };
+enum class DomPreset { kPmvs, k2022_11, k2023_05, kHead };
+
+const std::vector<std::pair<std::string, DomPolarity>>& PolarityNames() {
+  static const std::vector<std::pair<std::string, DomPolarity>> n = {
+      {"direct", DomPolarity::kDirect}, {"inverted", DomPolarity::kInverted}};
+  return n;
+}
+const std::vector<std::pair<std::string, DomSchedule>>& ScheduleNames() {
+  static const std::vector<std::pair<std::string, DomSchedule>> n = {
+      {"rational", DomSchedule::kRational}, {"exponential", DomSchedule::kExponential}};
+  return n;
+}
+const std::vector<std::pair<std::string, DomPreset>>& PresetNames() {
+  static const std::vector<std::pair<std::string, DomPreset>> n = {
+      {"pmvs", DomPreset::kPmvs},  // then the public implementation's, the newest first
+      {"head", DomPreset::kHead},
+      {"2023_05", DomPreset::k2023_05},
+      {"2022_11", DomPreset::k2022_11}};
+  return n;
+}
+
+// servo.dom (docs/direct_laws.md, "Reference tuning"). The defaults are the preset pmvs.
 struct DomParams {
+  DomPreset preset = DomPreset::kPmvs;
+  DomPolarity polarity = DomPolarity::kDirect;
   DomFamily family = DomFamily::kHahn;
   int order_min = 4;
   int order_max = 8;
@@ -36,12 +69,51 @@ struct DomParams {
   double order_epsilon = 5e-4;  // eps: the mean squared error (on [0, 1]) of the top order
   double stall_ratio = 0.1;
   double order_growth = 1.2;
+  DomSchedule order_schedule = DomSchedule::kRational;
   int border_px = 10;
   double gain = 0.5;  // the law's lambda (the paper's; servo.gain is not used)
   double tolerance = 2e-5;     // converged when the RMS intensity error (on [0, 1]) is below
 };
 
+// The presets (docs/direct_laws.md, "Presets"): pmvs's own set, and three sets of the public
+// implementation's history (its parameters file and order schedule at a date).
+void ApplyPreset(DomParams& p) {
+  struct Set {
+    int order_min, order_max, order_cap;
+    double order_epsilon, stall_ratio, order_growth, gain;
+    DomSchedule schedule;
+  };
+  Set s{4, 8, 20, 5e-4, 0.1, 1.2, 0.5, DomSchedule::kRational};  // pmvs
+  switch (p.preset) {
+    case DomPreset::kPmvs:
+      break;
+    case DomPreset::k2022_11:
+      s = {4, 8, 24, 5e-4, 0.1, 1.2, 0.5, DomSchedule::kExponential};
+      break;
+    case DomPreset::k2023_05:
+      s = {6, 16, 24, 1e-3, 0.1, 1.1, 0.03, DomSchedule::kRational};
+      break;
+    case DomPreset::kHead:  // no stall growth: order_growth 1 keeps order_max
+      s = {6, 16, 16, 1e-3, 0.1, 1.0, 0.03, DomSchedule::kRational};
+      break;
+  }
+  p.order_min = s.order_min;
+  p.order_max = s.order_max;
+  p.order_cap = s.order_cap;
+  p.order_epsilon = s.order_epsilon;
+  p.stall_ratio = s.stall_ratio;
+  p.order_growth = s.order_growth;
+  p.gain = s.gain;
+  p.order_schedule = s.schedule;
+}
+
 void Fields(FieldVisitor& v, DomParams& p) {
+  // A reader that changes the preset sets its keys first; the keys read after it override them.
+  // Writers and listers leave the preset as it is, so they see the values the keys hold.
+  const DomPreset before = p.preset;
+  v.Enum("preset", p.preset, PresetNames());
+  if (p.preset != before) ApplyPreset(p);
+  v.Enum("polarity", p.polarity, PolarityNames());
   v.Enum("family", p.family, DomFamilyNames());
   v.Int("order_min", p.order_min, 1, 40);
   v.Int("order_max", p.order_max, 1, 40);
@@ -49,6 +121,7 @@ void Fields(FieldVisitor& v, DomParams& p) {
   v.Double("order_epsilon", p.order_epsilon, Positive());
   v.Double("stall_ratio", p.stall_ratio, NonNegative());
   v.Double("order_growth", p.order_growth, Range{1, 10, false, false, "must be a number in [1, 10]"});
+  v.Enum("order_schedule", p.order_schedule, ScheduleNames());
   v.Int("border_px", p.border_px, kPhotometricMargin, INT_MAX);
   v.Double("gain", p.gain, Positive());
   v.Double("tolerance", p.tolerance, Positive());
@@ -72,16 +145,17 @@ class DomLaw : public ServoLaw {
 
   void Teach(const GrayImage& desired, const Intrinsics& k, const Plane& plane) override {
     desired_ = desired;
+    if (inverted()) desired_features_ = 255.0f - desired;
     k_ = k;
     plane_ = plane;
     grid_ = MakeDomGrid(desired.cols(), desired.rows(), p_.border_px);
-    stats_star_ = ComputeDomImageStats(desired, grid_);
+    stats_star_ = ComputeDomImageStats(features_star(), grid_);
     m00_star_ = CompareImages(desired, desired, p_.border_px, k).m00;
     order_max_ = p_.order_max;
     mse_.clear();
     if (family_ == DomFamily::kTchebichef) {  // one basis: the taught image's sums once
       fixed_basis_ = MakeDomBasis(family_, grid_, p_.order_cap + 2, {}, {});
-      fixed_star_ = ProjectDom(desired, k, *fixed_basis_, true);
+      fixed_star_ = ProjectDom(features_star(), k, *fixed_basis_, true);
     }
   }
 
@@ -100,6 +174,10 @@ class DomLaw : public ServoLaw {
     }
     mse_.push_back(facts.rms * facts.rms);
     const int order = Order();
+    // The image the moments are taken of: I, or 255 - I (on [0, 1]: 1 - I / 255).
+    GrayImage flipped;
+    if (inverted()) flipped = 255.0f - *f.image;
+    const GrayImage& image = inverted() ? flipped : *f.image;
     // The basis of this frame, and the taught image's sums in it.
     const Interaction mode = config_.interaction;
     const bool need_current_L = mode != Interaction::kDesired;
@@ -110,12 +188,12 @@ class DomLaw : public ServoLaw {
       basis = *fixed_basis_;
       star = fixed_star_;
     } else {
-      PlaceDomParameters(family_, ComputeDomImageStats(*f.image, grid_), stats_star_, grid_, qx, qy);
+      PlaceDomParameters(family_, ComputeDomImageStats(image, grid_), stats_star_, grid_, qx, qy);
       basis = MakeDomBasis(family_, grid_, order + 2, qx, qy);
-      star = ProjectDom(desired_, k_, basis, mode != Interaction::kCurrent);
+      star = ProjectDom(features_star(), k_, basis, mode != Interaction::kCurrent);
     }
     const DomProjection cur =
-        ProjectDom(*f.image, f.k, need_current_L ? Truncated(basis, order + 2) : Truncated(basis, order),
+        ProjectDom(image, f.k, need_current_L ? Truncated(basis, order + 2) : Truncated(basis, order),
                    need_current_L);
     const Eigen::VectorXd e = DomMoments(cur, order) - DomMoments(star, order);
     Eigen::MatrixXd L;
@@ -166,7 +244,11 @@ class DomLaw : public ServoLaw {
   int Order() {
     const double e = mse_.back(), e0 = mse_.front(), eps = p_.order_epsilon;
     double t = 1;
-    if (e0 > eps) t = 1 / (1 + (e / eps) * (e - eps) / (e0 - eps));
+    if (p_.order_schedule == DomSchedule::kExponential) {
+      t = e < e0 ? std::exp(-10 * e / (e0 - e)) : 0.0;  // the first frame at order_min
+    } else if (e0 > eps) {
+      t = 1 / (1 + (e / eps) * (e - eps) / (e0 - eps));
+    }
     t = std::clamp(t, 0.0, 1.0);
     order_last_ = static_cast<int>(std::lround(p_.order_min + (order_max_ - p_.order_min) * t));
     return order_last_;
@@ -196,11 +278,15 @@ class DomLaw : public ServoLaw {
     }
   }
 
+  bool inverted() const { return p_.polarity == DomPolarity::kInverted; }
+  const GrayImage& features_star() const { return inverted() ? desired_features_ : desired_; }
+
   ServoConfig config_;
   DomParams p_;
   std::array<bool, 6> mask_;
   DomFamily family_;
   GrayImage desired_;
+  GrayImage desired_features_;  // 255 - desired_ with polarity inverted
   Intrinsics k_;
   Plane plane_;
   DomGrid grid_;
