@@ -2,8 +2,9 @@
 # same 500 poses as convergence_domain.yaml (the same sampler, seed and scene: its shells of |dT|
 # and |dR|, natural texture, 320x240), at the law's reference tuning (servo.dom defaults, with
 # servo.interaction: mean): the reference family (Hahn) on the gantry and the free camera, and
-# the three families (Tchebichef, Krawtchouk, Hahn) on the free camera (the law alone; what the
-# 2-core machine had time for: add gantry variants with servo.dom.family for the others).
+# the three families (Tchebichef, Krawtchouk, Hahn) on the free camera (the law alone; add
+# gantry variants with servo.dom.family for the others). servo.dom.polarity and servo.dom.preset
+# are at their defaults (direct, pmvs): docs/direct_laws.md, "Polarity" and "Presets".
 # 500 x 4 = 2000 runs, every gantry failure again on the free camera (attribution:
 # counterfactual). docs/results.md has its table.
 name: domain_dom

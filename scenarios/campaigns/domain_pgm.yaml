@@ -2,8 +2,8 @@
 # same 500 poses as convergence_domain.yaml (the same sampler, seed and scene: its shells of |dT|
 # and |dR|, natural texture, 320x240), at the law's reference tuning (servo.pgm: gain 30,
 # lambda_g 0.01, extended from 0.05): the paper's extended (driven) spread on the gantry and the
-# free camera, the fixed spread on the free camera (the law alone; what the 2-core machine had
-# time for: add `{name: gantry_fixed, set: [servo.pgm.spread=fixed]}` for the gantry's).
+# free camera, the fixed spread on the free camera (the law alone; add
+# `{name: gantry_fixed, set: [servo.pgm.spread=fixed]}` for the gantry's).
 # 500 x 3 = 1500 runs, every gantry failure again on the free camera (attribution:
 # counterfactual). docs/results.md has its table.
 name: domain_pgm
