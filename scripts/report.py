@@ -30,6 +30,15 @@ def main(argv=None):
     t0 = time.time()
     run = data.load_run(a.run_dir)
     out = run.path("report")
+    # Nothing is written through a link (docs/reliability.md, "Output folders").
+    links = [out] if os.path.islink(out) else []
+    if not links and os.path.isdir(out):
+        links = [os.path.join(out, n) for n in sorted(os.listdir(out))
+                 if os.path.islink(os.path.join(out, n))]
+    if links:
+        print(f"report.py: {links[0]}: is a symbolic link; the report writes no file through a link",
+              file=sys.stderr)
+        return 2
     os.makedirs(out, exist_ok=True)
     paths = []
     if run.has("iteration"):

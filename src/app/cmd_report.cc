@@ -7,6 +7,7 @@
 
 #include "app/command.h"
 #include "core/error.h"
+#include "io/atomic_file.h"
 #include "io/python_script.h"
 
 namespace pmvs::app {
@@ -22,6 +23,10 @@ int Report(const ReportArgs& a) {
   if (!fs::is_directory(a.run_dir)) throw InputError("no such run directory: " + a.run_dir);
   const std::string summary = (fs::path(a.run_dir) / "summary.json").string();
   if (!fs::is_regular_file(summary)) throw InputError("no summary.json in the run directory: " + summary);
+  // report/ and its files are written by name: none may be a link (io/atomic_file.h).
+  const std::string report = (fs::path(a.run_dir) / "report").string();
+  RefuseLink(report);
+  RefuseLinksIn(report);
   std::vector<std::string> args;
   if (a.no_video) args.push_back("--no-video");
   args.insert(args.end(), {"--", a.run_dir});  // a folder named "-x" is not an option

@@ -39,6 +39,11 @@ struct PoolResult {
 // running workers are told to stop and no new one starts).
 PoolResult RunWorkers(const CampaignConfig& c, const CampaignOptions& opt, Plan* plan);
 
+// Throws InputError naming the first of the campaign folder's files (campaign.json, results.csv,
+// summary.json, runs/, the plot) that is a symbolic link: nothing is written through a link
+// (io/atomic_file.h).
+void RefuseFolderLinks(const std::string& dir);
+
 // results.csv (sorted), summary.json and, when plot is set, the plots. Returns the warnings.
 std::vector<std::string> FinishFolder(const CampaignConfig& c, const std::string& dir,
                                       const std::vector<ResultRow>& rows, int expected, bool plot);

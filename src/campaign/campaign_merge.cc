@@ -31,6 +31,13 @@ std::string WritePlots(const std::string& dir) {
   return "warning: the campaign plots were not written (" + r.command + ": " + r.error + ")";
 }
 
+void RefuseFolderLinks(const std::string& dir) {
+  for (const char* name : {"campaign.json", "results.csv", "summary.json", "runs",
+                           "success_vs_displacement.png"}) {
+    RefuseLink(dir + "/" + name);
+  }
+}
+
 std::vector<std::string> FinishFolder(const CampaignConfig& c, const std::string& dir,
                                       const std::vector<ResultRow>& rows, int expected, bool plot) {
   WriteResults(dir + "/results.csv", rows);
@@ -72,6 +79,7 @@ CampaignOutcome MergeCampaigns(const std::vector<std::string>& dirs, const std::
   }
   const CampaignConfig c = FromJson(config);
   CheckWritableDir(out_dir);
+  RefuseFolderLinks(out_dir);
   const OutputLock lock(out_dir);
   std::vector<ResultRow> all;
   for (auto& [id, r] : rows) all.push_back(r);

@@ -78,6 +78,7 @@ Plan CheckCampaign(const CampaignConfig& c, const CampaignOptions& opt) {
   }
   p.dir = opt.out_dir;
   CheckWritableDir(p.dir);
+  RefuseFolderLinks(p.dir);
   p.results = p.dir + "/results.csv";
   p.meta = p.dir + "/campaign.json";
   for (const RunSpec& r : p.all) {

@@ -18,6 +18,7 @@
 
 #include "campaign/campaign_internal.h"
 #include "core/error.h"
+#include "io/atomic_file.h"
 #include "loop/interrupt.h"
 
 namespace pmvs::campaign {
@@ -98,23 +99,25 @@ pid_t Launch(const std::string& exe, const CampaignConfig& c, const RunSpec& r,
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
-  const std::string log = run_dir + "/run.log";
+  // Opened here, so that a link planted at run.log is refused (io/atomic_file.h).
+  const int fd = OpenOutputFile(run_dir + "/run.log", 0, /*truncate=*/true, "run log");
   std::fflush(nullptr);
   const pid_t pid = fork();
-  if (pid < 0) throw SetupError(std::string("fork failed: ") + std::strerror(errno));
+  if (pid < 0) {
+    ::close(fd);
+    throw SetupError(std::string("fork failed: ") + std::strerror(errno));
+  }
   if (pid == 0) {
     RemoveInterruptHandlers();  // the worker's own pmvs run installs its handler
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) {
-      dup2(fd, 1);
-      dup2(fd, 2);
-      close(fd);
-    }
+    dup2(fd, 1);
+    dup2(fd, 2);
+    close(fd);
     setenv("LP_NUM_THREADS", "1", 1);
     execv(argv[0], argv.data());
     std::fprintf(stderr, "exec %s: %s\n", argv[0], std::strerror(errno));
     _exit(127);
   }
+  ::close(fd);
   return pid;
 }
 
@@ -135,6 +138,18 @@ void AppendRow(int fd, ResultRow* row) {
 // Where a run's worker writes; a counterfactual re-run writes into its run's folder.
 std::string WorkerDir(const Plan& p, const RunSpec& r) {
   return p.dir + "/" + RunDirName(r.run_id) + (r.counterfactual ? "/free_camera" : "");
+}
+
+// The worker's folder, made, with no link on the way (runs/, runs/NNNNNN/, free_camera/:
+// io/atomic_file.h) and without the summary.json of an earlier try. Returns it.
+std::string MakeRunDir(const Plan& p, const RunSpec& r) {
+  CheckOwnDir(p.dir + "/runs");
+  CheckOwnDir(p.dir + "/" + RunDirName(r.run_id));
+  const std::string dir = WorkerDir(p, r);
+  CheckOwnDir(dir);
+  RefuseLink(dir + "/summary.json");
+  fs::remove(dir + "/summary.json");
+  return dir;
 }
 
 // The rows of failed runs that wait for their counterfactual re-run, and those re-runs.
@@ -212,17 +227,15 @@ void RunHere(const CampaignConfig& c, const CampaignOptions& opt, int fd, Plan* 
     if (InterruptRequested()) break;
     const RunSpec r = todo.front();
     todo.pop_front();
-    Worker w{r, WorkerDir(*p, r), Clock::now()};
-    fs::create_directories(w.run_dir);
-    fs::remove(w.run_dir + "/summary.json");
+    Worker w{r, MakeRunDir(*p, r), Clock::now()};
     try {
       opt.run_here(c.base_path, RunSets(c, r), w.run_dir);
     } catch (const std::exception& e) {
       fs::remove(w.run_dir + "/summary.json");
-      if (FILE* log = std::fopen((w.run_dir + "/run.log").c_str(), "w")) {
-        std::fprintf(log, "%s\n", e.what());
-        std::fclose(log);
-      }
+      const int log = OpenOutputFile(w.run_dir + "/run.log", 0, /*truncate=*/true, "run log");
+      const std::string line = std::string(e.what()) + "\n";
+      (void)!::write(log, line.data(), line.size());
+      ::close(log);
     }
     Collect(c, opt, w, fd, p, pool, cf);
     while (!cf->queue.empty()) {  // a counterfactual runs right after its run
@@ -236,8 +249,7 @@ void RunHere(const CampaignConfig& c, const CampaignOptions& opt, int fd, Plan* 
 
 PoolResult RunWorkers(const CampaignConfig& c, const CampaignOptions& opt, Plan* p) {
   const std::string exe = opt.run_here ? "" : opt.worker_exe.empty() ? SelfExe() : opt.worker_exe;
-  const int fd = ::open(p->results.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
-  if (fd < 0) throw InputError(p->results + ": cannot open for appending: " + std::strerror(errno));
+  const int fd = OpenOutputFile(p->results, O_APPEND, /*truncate=*/false, "results");
   ClearInterrupt();
   InstallInterruptHandlers();
   std::map<pid_t, Worker> running;
@@ -260,9 +272,7 @@ PoolResult RunWorkers(const CampaignConfig& c, const CampaignOptions& opt, Plan*
       } else {
         r = p->pending[next++];
       }
-      const std::string run_dir = WorkerDir(*p, r);
-      fs::create_directories(run_dir);
-      fs::remove(run_dir + "/summary.json");
+      const std::string run_dir = MakeRunDir(*p, r);
       running[Launch(exe, c, r, run_dir)] = {r, run_dir, Clock::now()};
     }
     if (running.empty()) break;

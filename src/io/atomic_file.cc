@@ -1,6 +1,7 @@
 #include "io/atomic_file.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -40,7 +41,8 @@ bool WriteAll(int fd, std::string_view bytes) {
 void WriteFileAtomic(const std::string& path, std::string_view bytes) {
   const fs::path target = fs::absolute(path);
   const std::string temp = TempName(target);
-  int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  RefuseLink(path);
+  int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
   if (fd < 0) throw InputError(path + ": cannot create file: " + std::strerror(errno));
   bool ok = WriteAll(fd, bytes) && ::fsync(fd) == 0;
   int err = errno;
@@ -75,6 +77,59 @@ void CheckWritableDir(const std::string& path) {
   if (fd < 0) throw InputError(path + ": output folder is not writable: " + std::strerror(errno));
   ::close(fd);
   ::unlink(probe.c_str());
+}
+
+void RefuseLink(const std::string& path) {
+  struct stat st;
+  if (::lstat(path.c_str(), &st) == 0 && S_ISLNK(st.st_mode)) {
+    throw InputError(path +
+                     ": is a symbolic link; pmvs writes no file through a link inside an output "
+                     "folder (remove it, or choose another --out)");
+  }
+}
+
+void CheckOwnDir(const std::string& path) {
+  RefuseLink(path);
+  CheckWritableDir(path);
+  RefuseLink(path);  // made a link between the two checks: still refused
+}
+
+void RefuseLinksIn(const std::string& dir) {
+  std::error_code ec;
+  if (fs::is_symlink(dir, ec)) RefuseLink(dir);
+  if (!fs::is_directory(dir, ec)) return;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    if (it->is_symlink(ec)) RefuseLink(it->path().string());
+  }
+}
+
+int OpenOutputFile(const std::string& path, int flags, bool truncate, const std::string& what) {
+  const int access = (flags & O_RDWR) ? 0 : O_WRONLY;
+  // O_NONBLOCK: a FIFO planted at the path fails at once (ENXIO) instead of waiting for a reader.
+  const int fd = ::open(path.c_str(),
+                        access | flags | O_CREAT | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    if (errno == ELOOP) RefuseLink(path);
+    throw InputError(path + ": cannot create " + what + ": " + std::strerror(errno));
+  }
+  struct stat st;
+  std::string why;
+  if (::fstat(fd, &st) != 0) {
+    why = std::string("cannot stat: ") + std::strerror(errno);
+  } else if (!S_ISREG(st.st_mode)) {
+    why = "is not a regular file";
+  } else if (st.st_nlink > 1) {
+    why = "has another hard link; pmvs writes no file that is also elsewhere";
+  } else if (::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK) != 0) {
+    why = std::string("cannot set blocking: ") + std::strerror(errno);
+  } else if (truncate && ::ftruncate(fd, 0) != 0) {
+    why = std::string("cannot empty it: ") + std::strerror(errno);
+  }
+  if (!why.empty()) {
+    ::close(fd);
+    throw InputError(path + ": cannot use as " + what + ": " + why);
+  }
+  return fd;
 }
 
 }  // namespace pmvs

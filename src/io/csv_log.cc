@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "core/error.h"
+#include "io/atomic_file.h"
 
 namespace pmvs {
 namespace {
@@ -37,8 +38,7 @@ CsvLog::CsvLog(const std::string& path, const std::vector<Column>& columns) : pa
       for (int i = 0; i < c.size; ++i) header_.push_back(c.name + "_" + std::to_string(i));
     }
   }
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw InputError(path + ": cannot create log: " + std::strerror(errno));
+  fd_ = OpenOutputFile(path, O_APPEND, /*truncate=*/true, "log");  // no link (io/atomic_file.h)
   std::string line;
   for (std::size_t i = 0; i < header_.size(); ++i) line += (i ? "," : "") + header_[i];
   Write(line + "\n");

@@ -18,7 +18,8 @@ class CsvLog {
     int size = 1;
   };
 
-  // Creates (truncates) the file and writes the header. Throws InputError naming the file.
+  // Creates (truncates) the file and writes the header. Throws InputError naming the file, also
+  // when it is a symbolic link or not a plain file (OpenOutputFile, io/atomic_file.h).
   CsvLog(const std::string& path, const std::vector<Column>& columns);
   ~CsvLog();
   CsvLog(const CsvLog&) = delete;

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "core/error.h"
+#include "io/atomic_file.h"
 
 namespace pmvs {
 namespace {
@@ -26,9 +27,15 @@ std::string ReadHolder(int fd) {
 OutputLock::OutputLock(const std::string& dir) {
   const std::string path = dir + "/.pmvs.lock";
   // O_RDWR, not O_RDONLY: on NFS flock is emulated with POSIX locks, which need a writable file.
-  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd_ < 0)
+  // A new lock is made with O_EXCL; one left by an earlier process is opened again. Neither
+  // follows a link, and only a plain file with one name is used (OpenOutputFile): a lock planted
+  // as a link to another file is refused, and that file is not touched.
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (fd_ < 0 && errno == EEXIST) {
+    fd_ = OpenOutputFile(path, O_RDWR, /*truncate=*/false, "the output folder's lock");
+  } else if (fd_ < 0) {
     throw InputError(path + ": cannot create the output folder's lock: " + std::strerror(errno));
+  }
   while (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     if (errno == EINTR) continue;
     const int err = errno;

@@ -31,10 +31,28 @@ std::string FramePath(const std::string& dir, const char* stem, int i) {
 
 }  // namespace
 
+const char* const RunRecorder::kRunFiles[] = {"log.csv",     "summary.json", "desired.png",
+                                              "initial.png", "final.png",    "final_diff.png",
+                                              "frames",      "report"};
+
 std::string RunRecorder::CheckOutput(const std::string& dir, const RunOptions& opt) {
+  namespace fs = std::filesystem;
   CheckWritableDir(dir);
-  std::filesystem::remove(dir + "/summary.json");
-  if (opt.write_frames) CheckWritableDir(dir + "/frames");
+  // Nothing a run writes may be a link to a file elsewhere (io/atomic_file.h); run.log is the
+  // campaign's record of its worker (campaign_workers.cc).
+  for (const char* name : kRunFiles) RefuseLink(dir + "/" + name);
+  RefuseLink(dir + "/run.log");
+  RefuseLinksIn(dir + "/frames");
+  RefuseLinksIn(dir + "/report");
+  const std::string summary = dir + "/summary.json";
+  std::error_code ec;
+  if (fs::is_directory(fs::symlink_status(summary, ec))) {
+    throw InputError(summary + ": is a folder; a run writes its summary there (remove it, or "
+                               "choose another --out)");
+  }
+  fs::remove(summary, ec);
+  if (ec) throw InputError(summary + ": cannot remove the old summary: " + ec.message());
+  if (opt.write_frames) CheckOwnDir(dir + "/frames");
   return dir;
 }
 

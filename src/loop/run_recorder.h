@@ -20,8 +20,11 @@ class RunRecorder {
  public:
   using Clock = std::chrono::steady_clock;
 
-  // Checks that the output folder (and frames/) can be written and removes a stale summary.json:
-  // before anything slow, so that a bad folder fails at once. Returns dir.
+  // The files and folders a run owns in its output folder (README, "Outputs").
+  static const char* const kRunFiles[8];
+  // Checks that the output folder (and frames/) can be written, that none of kRunFiles, nor
+  // run.log, nor an entry of frames/ or report/, is a symbolic link, and removes a stale
+  // summary.json: before anything slow, so that a bad folder fails at once. Returns dir.
   static std::string CheckOutput(const std::string& dir, const RunOptions& opt);
   RunRecorder(const Scenario& sc, const RunOptions& opt, const std::string& dir,
               ServoPlant& plant);
