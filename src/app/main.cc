@@ -1,3 +1,4 @@
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -20,6 +21,10 @@ int main(int argc, char** argv) {
   // MuJoCo's errors become exceptions (one line below, exit 1) and its warnings one stderr line,
   // instead of MuJoCo's MUJOCO_LOG.TXT in the working folder (robot/mujoco_handlers.h).
   const pmvs::ScopedMujocoHandlers mujoco_handlers;
+  // A closed pipe (`pmvs run | head -1`) is not a crash: a write to it fails with EPIPE, which
+  // stops the progress output and nothing else; the run still writes its log and summary
+  // (docs/reliability.md, "Output folders"). Campaign workers inherit the setting.
+  std::signal(SIGPIPE, SIG_IGN);
   // The moment kernels are chosen once, here, from the CPU or PMVS_SIMD (core/simd_dispatch.h):
   // a bad PMVS_SIMD stops every command before it starts.
   try {

@@ -23,8 +23,11 @@ void Progress::Update(int it, double error, double rate_hz) {
     rate_hz = s > 0 ? (it + 1) / s : 0;
   }
   if (!tty_) {
-    if (it % every_ == 0)
-      std::fprintf(out_, "  iteration %5d/%d  |e| = %.3e  %.1f it/s\n", it, max_, error, rate_hz);
+    if (it % every_ == 0 &&
+        std::fprintf(out_, "  iteration %5d/%d  |e| = %.3e  %.1f it/s\n", it, max_, error,
+                     rate_hz) < 0) {
+      enabled_ = false;  // a closed pipe: no more progress, the run goes on
+    }
     return;
   }
   // Redraw at most ~20 times a second, and always on the last iteration.
@@ -35,9 +38,11 @@ void Progress::Update(int it, double error, double rate_hz) {
   const double frac = std::clamp((it + 1) / static_cast<double>(max_), 0.0, 1.0);
   const int fill = static_cast<int>(frac * kWidth + 0.5);
   const std::string bar = std::string(fill, '#') + std::string(kWidth - fill, '-');
-  std::fprintf(out_, "\r  [%s] %5d/%d  |e| = %.3e  %6.1f it/s \x1b[K", bar.c_str(), it + 1, max_,
-               error, rate_hz);
-  std::fflush(out_);
+  if (std::fprintf(out_, "\r  [%s] %5d/%d  |e| = %.3e  %6.1f it/s \x1b[K", bar.c_str(), it + 1,
+                   max_, error, rate_hz) < 0 ||
+      std::fflush(out_) != 0) {
+    enabled_ = false;  // a closed pipe: no more progress, the run goes on
+  }
   open_ = true;
 }
 
