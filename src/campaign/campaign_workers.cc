@@ -1,6 +1,7 @@
 // The worker processes of a campaign: one `pmvs run` per run, fork + exec of this binary (or of
 // CampaignOptions::worker_exe); or, with CampaignOptions::run_here, the runs one at a time here.
 #include <fcntl.h>
+#include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -102,12 +103,17 @@ pid_t Launch(const std::string& exe, const CampaignConfig& c, const RunSpec& r,
   // Opened here, so that a link planted at run.log is refused (io/atomic_file.h).
   const int fd = OpenOutputFile(run_dir + "/run.log", 0, /*truncate=*/true, "run log");
   std::fflush(nullptr);
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) {
     ::close(fd);
     throw SetupError(std::string("fork failed: ") + std::strerror(errno));
   }
   if (pid == 0) {
+    // A worker dies with its campaign (SIGKILL when the parent ends, however it ends), so that no
+    // orphan keeps writing into a run folder that --resume gives to a new worker. The parent may
+    // have died before prctl: then stop at once.
+    if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || ::getppid() != parent) _exit(127);
     RemoveInterruptHandlers();  // the worker's own pmvs run installs its handler
     dup2(fd, 1);
     dup2(fd, 2);

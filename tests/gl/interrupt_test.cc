@@ -167,5 +167,87 @@ INSTANTIATE_TEST_SUITE_P(Signals, CampaignSignal, ::testing::Values(SIGINT, SIGT
                            return std::string(i.param == SIGINT ? "SIGINT" : "SIGTERM");
                          });
 
+// The processes whose command line names `needle` (the campaign's own scratch folder).
+std::vector<pid_t> ProcessesNaming(const std::string& needle) {
+  std::vector<pid_t> pids;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmd = test::Slurp(e.path().string() + "/cmdline");
+    for (char& c : cmd) c = c == '\0' ? ' ' : c;
+    // A zombie has an empty command line: it runs nothing.
+    if (cmd.find(needle) != std::string::npos) pids.push_back(std::stoi(name));
+  }
+  return pids;
+}
+
+// The rows of results.csv without their last cell, wall_s (the same result: campaign_results.h).
+std::vector<std::string> RowsWithoutWallTime(const std::string& results) {
+  std::istringstream in(test::Slurp(results));
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(in, line);) rows.push_back(line.substr(0, line.rfind(',')));
+  return rows;
+}
+
+// SIGKILL of the campaign itself, while two workers run: the workers die with it (no orphan
+// keeps writing into a run folder), and --resume then gives the rows of a campaign that was never
+// interrupted, statuses and final errors included (docs/reliability.md, "Campaigns").
+TEST(CampaignKilled, WorkersDieWithItAndResumeMatchesAnUninterruptedCampaign) {
+  const std::string dir = test::ScratchDir("killed_campaign");
+  const std::string yaml = dir + "/small.yaml";
+  std::ofstream(yaml) << "name: small\n"
+                         "base: scenarios/paper_sim_6dof.yaml\n"
+                         "set: [texture=textures/natural.png, camera.width=160, camera.height=120]\n"
+                         "sampler: {kind: random, shells: 2, per_shell: 2, seed: 7,\n"
+                         "          translation_m: [0.005, 0.03], rotation_deg: [1, 5]}\n"
+                         "laws: [moments]\n"
+                         "max_iterations: 40\n"
+                         "success: {translation_mm: 1.0, rotation_deg: 0.1}\n";
+  const std::string out = dir + "/killed";
+  const pid_t pid = Spawn({"campaign", yaml, "--out", out, "--jobs", "2", "--no-plot", "--quiet"},
+                          dir + "/output.txt");
+  // Both workers have started (each opens its run.log before it runs).
+  ASSERT_TRUE(WaitLines(out + "/results.csv", 1, 120s)) << test::Slurp(dir + "/output.txt");
+  const auto until = std::chrono::steady_clock::now() + 60s;
+  while (!(fs::exists(out + "/runs/000000/run.log") && fs::exists(out + "/runs/000001/run.log")) &&
+         std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(5ms);
+  }
+  ASSERT_EQ(kill(pid, SIGKILL), 0);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  std::vector<pid_t> left = ProcessesNaming(out + "/runs/");
+  for (int i = 0; i < 200 && !left.empty(); ++i) {  // up to 2 s
+    std::this_thread::sleep_for(10ms);
+    left = ProcessesNaming(out + "/runs/");
+  }
+  EXPECT_TRUE(left.empty()) << left.size() << " workers outlived their campaign";
+  for (pid_t p : left) kill(p, SIGKILL);
+
+  const pid_t again = Spawn({"campaign", yaml, "--out", out, "--jobs", "2", "--no-plot", "--quiet",
+                             "--resume"},
+                            dir + "/resume.txt");
+  const int rc = WaitExit(again, 300s);
+  EXPECT_TRUE(rc == 0 || rc == 1) << test::Slurp(dir + "/resume.txt");
+  const pid_t whole = Spawn({"campaign", yaml, "--out", dir + "/whole", "--jobs", "2",
+                             "--no-plot", "--quiet"},
+                            dir + "/whole.txt");
+  const int rc_whole = WaitExit(whole, 300s);
+  EXPECT_EQ(rc, rc_whole) << test::Slurp(dir + "/whole.txt");
+  const std::vector<std::string> resumed = RowsWithoutWallTime(out + "/results.csv");
+  EXPECT_EQ(resumed.size(), 5u) << test::Slurp(out + "/results.csv");  // the header, 4 runs
+  EXPECT_EQ(resumed, RowsWithoutWallTime(dir + "/whole/results.csv"));
+  // Each run's log is one process's: as many lines as the uninterrupted run's, one final line.
+  for (int id = 0; id < 4; ++id) {
+    const std::string run = "/runs/00000" + std::to_string(id);
+    const std::string log = test::Slurp(out + run + "/run.log");
+    EXPECT_EQ(Lines(out + run + "/run.log"), Lines(dir + "/whole" + run + "/run.log")) << log;
+    EXPECT_NE(log.find(out + run + "/summary.json"), std::string::npos) << log;
+    EXPECT_EQ(log.find("in use"), std::string::npos) << log;
+  }
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace pmvs
