@@ -34,6 +34,9 @@ struct PoolResult {
   double wall_s = 0;
 };
 
+// The row of run r before it runs: its id, law, variant and pose (the first 14 cells).
+ResultRow RowFor(const CampaignConfig& c, const RunSpec& r);
+
 // Runs plan->pending with at most opt.jobs workers at a time, appending each finished run's row to
 // results.csv and to plan->kept, until all are done or a SIGINT or SIGTERM arrives (then the
 // running workers are told to stop and no new one starts).

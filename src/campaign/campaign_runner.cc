@@ -2,7 +2,9 @@
 
 #include <cstdarg>
 #include <cstdio>
+#include <algorithm>
 #include <filesystem>
+#include <map>
 #include <set>
 
 #include "campaign/campaign_internal.h"
@@ -101,7 +103,12 @@ void PrepareFolder(const CampaignConfig& c, const CampaignOptions& opt, Plan* p)
                        ": already holds a campaign (campaign.json, results.csv); use "
                        "--resume to continue it, or another --out");
     }
-    if (fs::exists(p->meta)) {
+    if (!fs::exists(p->meta)) {
+      throw InputError(p->meta + ": missing, so " + p->results +
+                       " cannot be shown to belong to this campaign; --resume continues only a "
+                       "folder whose campaign.json it finds (use another --out)");
+    }
+    {
       const nlohmann::json old = ReadJson(p->meta);
       if (old.value("config", nlohmann::json()) != desc["config"] ||
           old.value("shard", std::string()) != desc["shard"]) {
@@ -112,12 +119,32 @@ void PrepareFolder(const CampaignConfig& c, const CampaignOptions& opt, Plan* p)
     }
     done = ReadResults(p->results, &torn);
   }
-  std::set<int> done_ids;
-  for (const ResultRow& r : done) {
-    if (!opt.shard.Contains(r.run_id) || r.run_id >= static_cast<int>(p->all.size())) {
-      throw InputError(p->results + ": run " + std::to_string(r.run_id) + " is not in this shard");
+  std::map<int, const ResultRow*> done_ids;
+  for (std::size_t i = 0; i < done.size(); ++i) {
+    const ResultRow& r = done[i];
+    const std::string row = p->results + ": line " + std::to_string(i + 2) + ": run " +
+                            std::to_string(r.run_id);
+    const auto spec = std::find_if(p->all.begin(), p->all.end(),
+                                   [&](const RunSpec& s) { return s.run_id == r.run_id; });
+    if (spec == p->all.end()) {
+      throw InputError(row + " is not a run of this campaign (run ids 0 to " +
+                       std::to_string(p->all.size() - 1) + ")");
     }
-    if (done_ids.insert(r.run_id).second) p->kept.push_back(r);
+    if (!opt.shard.Contains(r.run_id)) throw InputError(row + " is not in this shard");
+    // The plan's own row for that id, to the printed precision: id, seed, shell, pose, law,
+    // variant, dT, dR and their norms (the first 14 cells).
+    ResultRow planned = RowFor(c, *spec);
+    FormatRow(&planned);
+    if (!std::equal(planned.cells.begin(), planned.cells.begin() + 14, r.cells.begin())) {
+      throw InputError(row + " has another law, variant or pose than this campaign's run " +
+                       std::to_string(r.run_id) + " (a row of another campaign?)");
+    }
+    const auto [seen, first] = done_ids.emplace(r.run_id, &r);
+    if (first) {
+      p->kept.push_back(r);
+    } else if (seen->second->cells != r.cells) {
+      throw InputError(row + " is there twice, with different results");
+    }
   }
   WriteJsonAtomic(p->meta, desc);
   WriteResults(p->results, p->kept);  // header, drops a torn or repeated row

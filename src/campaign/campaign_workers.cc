@@ -41,23 +41,6 @@ std::string RunDirName(int id) {
   return buf;
 }
 
-ResultRow RowFor(const CampaignConfig& c, const RunSpec& r) {
-  ResultRow row;
-  row.run_id = r.run_id;
-  row.seed = r.pose.seed;
-  row.shell = r.pose.shell;
-  row.pose = r.pose.index;
-  row.law = c.laws[r.law];
-  row.variant = c.variants[r.variant].name;
-  for (int i = 0; i < 3; ++i) {
-    row.dT[i] = r.pose.dT[i];
-    row.dR[i] = r.pose.dR[i];
-  }
-  row.t_mag_mm = r.pose.dT.norm() * 1e3;
-  row.r_mag_deg = r.pose.dR.norm();
-  return row;
-}
-
 // Fills the outcome from the worker's summary.json; false when there is none.
 bool ReadOutcome(const std::string& run_dir, ResultRow* row) {
   const std::string path = run_dir + "/summary.json";
@@ -252,6 +235,23 @@ void RunHere(const CampaignConfig& c, const CampaignOptions& opt, int fd, Plan* 
 }
 
 }  // namespace
+
+ResultRow RowFor(const CampaignConfig& c, const RunSpec& r) {
+  ResultRow row;
+  row.run_id = r.run_id;
+  row.seed = r.pose.seed;
+  row.shell = r.pose.shell;
+  row.pose = r.pose.index;
+  row.law = c.laws[r.law];
+  row.variant = c.variants[r.variant].name;
+  for (int i = 0; i < 3; ++i) {
+    row.dT[i] = r.pose.dT[i];
+    row.dR[i] = r.pose.dR[i];
+  }
+  row.t_mag_mm = r.pose.dT.norm() * 1e3;
+  row.r_mag_deg = r.pose.dR.norm();
+  return row;
+}
 
 PoolResult RunWorkers(const CampaignConfig& c, const CampaignOptions& opt, Plan* p) {
   const std::string exe = opt.run_here ? "" : opt.worker_exe.empty() ? SelfExe() : opt.worker_exe;

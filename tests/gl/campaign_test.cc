@@ -133,6 +133,63 @@ TEST_F(Campaign, ResumeAfterTornPartialResults_NoDuplicates) {
   EXPECT_EQ(Rows(d), Rows(*dir_ + "/single"));
 }
 
+// --resume trusts only its own campaign (docs/reliability.md, "Campaigns"): without campaign.json,
+// or with a row whose id is not one of the campaign's, is there twice with other results, or has
+// another pose than the plan's for its id, it is refused with one line naming the row, before any
+// run and without changing the folder.
+TEST_F(Campaign, ResumeRefusesRowsOfAnotherCampaign) {
+  ASSERT_EQ(single_rc_, 0);
+  std::vector<std::string> lines;
+  {
+    std::istringstream in(test::Slurp(*dir_ + "/single/results.csv"));
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+  }
+  ASSERT_EQ(lines.size(), 7u);
+  // The line with its cell `index` (0-based; results.csv has no quoted cells) set to `value`.
+  const auto with_cell = [](std::string line, int index, const std::string& value) {
+    std::size_t at = 0;
+    for (int i = 0; i < index; ++i) at = line.find(',', at) + 1;
+    return line.replace(at, line.find(',', at) - at, value);
+  };
+  struct Bad {
+    const char* name;
+    bool meta;
+    std::string rows, expected;
+  };
+  const std::vector<Bad> cases = {
+      {"no_meta", false, lines[1] + "\n", "campaign.json: missing"},
+      {"negative_id", true, with_cell(lines[1], 0, "-1") + "\n",
+       "line 2: run -1 is not a run of this campaign"},
+      {"id_past_the_end", true, lines[1] + "\n" + with_cell(lines[1], 0, "6") + "\n",
+       "line 3: run 6 is not a run of this campaign"},
+      // Run 2 of the plan with another pose: dT_x (cell 6) changed in the 4th decimal.
+      {"other_pose", true, lines[1] + "\n" + with_cell(lines[3], 6, "0.012345") + "\n",
+       "line 3: run 2 has another law, variant or pose"},
+      // Run 0 again with the same result and another wall time (kept once), then with another
+      // final error (cell 16).
+      {"twice_differing", true,
+       lines[1] + "\n" + with_cell(lines[1], 27, "999.000") + "\n" +
+           with_cell(lines[1], 16, "123") + "\n",
+       "line 4: run 0 is there twice, with different results"},
+  };
+  for (const Bad& b : cases) {
+    const std::string d = *dir_ + "/foreign_" + b.name;
+    fs::create_directories(d);
+    if (b.meta) fs::copy_file(*dir_ + "/single/campaign.json", d + "/campaign.json");
+    const std::string results = lines[0] + "\n" + b.rows;
+    std::ofstream(d + "/results.csv") << results;
+    EXPECT_EQ(Sh(kPmvs + " campaign " + *yaml_ + " --out " + d + " --resume --jobs 2 --no-plot > " +
+                 d + ".out 2> " + d + ".err"),
+              2)
+        << b.name << ": " << test::Slurp(d + ".err");
+    const std::string err = test::Slurp(d + ".err");
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << b.name << ": " << err;
+    EXPECT_NE(err.find(b.expected), std::string::npos) << b.name << ": " << err;
+    EXPECT_EQ(test::Slurp(d + "/results.csv"), results) << b.name;
+    EXPECT_FALSE(fs::exists(d + "/runs")) << b.name << ": a run was started";
+  }
+}
+
 TEST(CampaignErrors, ShardOutOfRange_ExitTwo_OneLine) {
   const std::string d = test::ScratchDir("campaign_err");
   const std::string yaml = SmallCampaign(d);
