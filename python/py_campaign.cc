@@ -42,6 +42,7 @@ void RunHere(const std::string& scenario, const std::vector<std::string>& sets,
   opt.out_dir = run_dir;
   opt.progress = false;
   opt.write_frames = false;
+  opt.force = true;  // the campaign's own run folder, as its workers' --force
   RunServo(LoadScenario(scenario, sets), opt);
 }
 

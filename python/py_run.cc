@@ -60,7 +60,7 @@ py::dict LogArrays(const std::vector<CsvLog::TableColumn>& table) {
 namespace {
 
 PyRunResult Run(const py::object& scenario, const py::object& out,
-                const std::vector<std::string>& sets, bool frames, bool progress) {
+                const std::vector<std::string>& sets, bool frames, bool progress, bool force) {
   const ScopedMujocoHandlers mujoco_handlers;  // a MuJoCo error raises RuntimeError (module.cc)
   const Scenario sc = LoadScenarioArg(scenario, sets);
   RunOptions opt;
@@ -68,6 +68,7 @@ PyRunResult Run(const py::object& scenario, const py::object& out,
   opt.progress = progress;
   opt.write_frames = frames;
   opt.keep_log = true;
+  opt.force = force;
   RunResult r;
   {
     const SignalGuard signals;  // Python's SIGINT handler is back afterwards
@@ -93,9 +94,10 @@ void BindRun(py::module_& m) {
         "uint8: the desired view, or the initial one; as `pmvs render`.");
   m.def("run", &Run, py::arg("scenario") = py::none(), py::arg("out") = py::none(),
         py::arg("set") = std::vector<std::string>(), py::arg("frames") = false,
-        py::arg("progress") = false,
+        py::arg("progress") = false, py::arg("force") = false,
         "One servo run in this process, through the loop of `pmvs run`; out defaults to the "
-        "scenario's output.dir. A run's own status is in .summary['status'], not an exception.");
+        "scenario's output.dir, and force=True replaces an earlier run's outputs there (as "
+        "--force). A run's own status is in .summary['status'], not an exception.");
 }
 
 }  // namespace pmvs::python

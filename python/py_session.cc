@@ -53,6 +53,7 @@ class Session {
     opt.progress = false;
     opt.write_frames = frames_;
     opt.handle_signals = false;  // Ctrl-C stays Python's KeyboardInterrupt, between steps
+    opt.force = true;            // each reset's episode replaces the last one in the folder
     if (out_.empty()) {
       // Nothing asked for: the run's files go to a folder of its own under $TMPDIR, removed
       // when the run is closed.

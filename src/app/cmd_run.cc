@@ -15,7 +15,7 @@ namespace {
 struct RunArgs {
   std::string scenario, out, gl;
   std::vector<std::string> sets;
-  bool quiet = false, no_frames = false, report = false, video = false;
+  bool quiet = false, no_frames = false, report = false, video = false, force = false;
 };
 
 int Run(const RunArgs& a) {
@@ -27,6 +27,7 @@ int Run(const RunArgs& a) {
   opt.progress = !a.quiet;
   opt.write_frames = !a.no_frames;
   opt.video = a.video;
+  opt.force = a.force;
   const RunResult r = RunServo(sc, opt);
   const auto& pe = r.summary["final_pose_error"];
   std::printf("%s: %s after %d iterations, final error %.3f mm, %.4f deg -> %s/summary.json\n",
@@ -57,6 +58,8 @@ CommandAction AddRunCommand(CLI::App& app) {
   c->add_option("--gl", a->gl, "GL backend: osmesa or egl (default: $PMVS_GL or osmesa)");
   c->add_flag("--quiet", a->quiet, "no progress output");
   c->add_flag("--no-frames", a->no_frames, "write no images (log and summary only)");
+  c->add_flag("--force", a->force,
+              "replace the outputs of an earlier run in the output folder (else refused)");
   c->add_flag("--report", a->report, "write RUN_DIR/report/ at the end (scripts/report.py)");
   c->add_flag("--video", a->video,
               "also render the overview camera to frames/overview_*.png (for report/run.mp4)");

@@ -77,8 +77,9 @@ struct Worker {
 
 pid_t Launch(const std::string& exe, const CampaignConfig& c, const RunSpec& r,
              const std::string& run_dir) {
-  std::vector<std::string> args = {exe,     "run",         c.base_path, "--out",
-                                   run_dir, "--no-frames", "--quiet"};
+  // --force: the run folder is the campaign's own, and what an earlier try left there goes.
+  std::vector<std::string> args = {exe,         "run",     c.base_path, "--out", run_dir,
+                                   "--no-frames", "--quiet", "--force"};
   for (const std::string& s : RunSets(c, r)) args.push_back("--set=" + s);
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());

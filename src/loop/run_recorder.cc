@@ -35,7 +35,8 @@ const char* const RunRecorder::kRunFiles[] = {"log.csv",     "summary.json", "de
                                               "initial.png", "final.png",    "final_diff.png",
                                               "frames",      "report"};
 
-std::string RunRecorder::CheckOutput(const std::string& dir, const RunOptions& opt) {
+std::string RunRecorder::CheckOutput(const std::string& dir, const RunOptions& opt,
+                                     bool overwrite) {
   namespace fs = std::filesystem;
   CheckWritableDir(dir);
   // Nothing a run writes may be a link to a file elsewhere (io/atomic_file.h); run.log is the
@@ -50,8 +51,27 @@ std::string RunRecorder::CheckOutput(const std::string& dir, const RunOptions& o
     throw InputError(summary + ": is a folder; a run writes its summary there (remove it, or "
                                "choose another --out)");
   }
-  fs::remove(summary, ec);
-  if (ec) throw InputError(summary + ": cannot remove the old summary: " + ec.message());
+  // A run folder holds one run: another run's files are not mixed with this one's.
+  std::vector<std::string> found;
+  for (const char* name : kRunFiles) {
+    const std::string path = dir + "/" + name;
+    if (!fs::exists(fs::symlink_status(path, ec))) continue;
+    if (std::string(name) == "frames" && fs::is_directory(path, ec) && fs::is_empty(path, ec)) {
+      continue;
+    }
+    found.push_back(name);
+  }
+  if (!found.empty() && !overwrite) {
+    std::string names;
+    for (const std::string& n : found) names += (names.empty() ? "" : ", ") + n;
+    throw InputError(dir + ": holds the outputs of another run (" + names +
+                     "); use --force (or output.overwrite: true) to replace them, or choose "
+                     "another --out");
+  }
+  for (const std::string& name : found) {
+    fs::remove_all(dir + "/" + name, ec);
+    if (ec) throw InputError(dir + "/" + name + ": cannot remove it: " + ec.message());
+  }
   if (opt.write_frames) CheckOwnDir(dir + "/frames");
   return dir;
 }

@@ -22,10 +22,11 @@ class RunRecorder {
 
   // The files and folders a run owns in its output folder (README, "Outputs").
   static const char* const kRunFiles[8];
-  // Checks that the output folder (and frames/) can be written, that none of kRunFiles, nor
-  // run.log, nor an entry of frames/ or report/, is a symbolic link, and removes a stale
-  // summary.json: before anything slow, so that a bad folder fails at once. Returns dir.
-  static std::string CheckOutput(const std::string& dir, const RunOptions& opt);
+  // Checks that the output folder (and frames/) can be written and that none of kRunFiles, nor
+  // run.log, nor an entry of frames/ or report/, is a symbolic link. A folder that holds any of
+  // kRunFiles (frames/ when not empty) holds another run: refused, or with `overwrite` emptied of
+  // them. Before anything slow, so that a bad folder fails at once. Returns dir.
+  static std::string CheckOutput(const std::string& dir, const RunOptions& opt, bool overwrite);
   RunRecorder(const Scenario& sc, const RunOptions& opt, const std::string& dir,
               ServoPlant& plant);
   // After teaching: desired.png, and the log.csv header for the law's features and diagnostics.

@@ -26,6 +26,10 @@ struct RunOptions {
   bool handle_signals = true;
   // Keep log.csv's rows in memory too (RunResult::log), for pmvs.run.
   bool keep_log = false;
+  // A run folder holds one run (docs/outputs.md): a folder that holds another run's outputs is
+  // refused, unless force (`--force`) or the scenario's output.overwrite is set; then those
+  // outputs (RunRecorder::kRunFiles) are removed first.
+  bool force = false;
 };
 
 struct RunResult {

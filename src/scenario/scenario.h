@@ -51,6 +51,7 @@ struct OutputConfig {
   int frame_every = 10;  // save every n-th frame; 0 = only initial, desired and final
   bool save_diff = true;
   bool report = false;
+  bool overwrite = false;  // replace the outputs of an earlier run in dir (else refused)
 };
 
 struct Scenario {

@@ -108,14 +108,64 @@ TEST(SharedOutputFolder, SecondRunIsRefusedAndTheFirstLogStaysItsOwn) {
   ASSERT_EQ(static_cast<int>(it.size()), rows);
   for (int i = 0; i < rows; ++i) ASSERT_EQ(it[i], i) << "rows of two runs in one log.csv";
 
-  // The lock left with the first run: the folder takes a new one.
+  // The lock left with the first run: the folder takes a new one (--force: it replaces the
+  // first run's outputs).
   EXPECT_LE(test::RunPmvs(
-                {"run", "--out", dir, "--quiet", "--no-frames", "--set", "servo.max_iterations=3",
+                {"run", "--out", dir, "--quiet", "--no-frames", "--force", "--set",
+                 "servo.max_iterations=3",
                  "--set", "camera.width=160", "--set", "camera.height=120"},
                 {}, dir + ".third.txt", dir + ".third.txt"),
             1)
       << test::Slurp(dir + ".third.txt");
   EXPECT_EQ(Iterations(dir + "/log.csv"), (std::vector<int>{0, 1, 2}));
+}
+
+// A run folder holds one run (docs/outputs.md): a second run into a folder with another run's
+// frames, images, log and summary is refused and changes nothing; with --force the earlier run's
+// files are gone, and the folder holds the new run's log and summary only.
+TEST(ReusedRunFolder, IsRefusedAndForceLeavesOnlyTheNewRun) {
+  const std::string dir = test::ScratchDir("reused");
+  const std::vector<std::string> small = {"--quiet", "--set", "camera.width=80", "--set",
+                                          "camera.height=60", "--set", "output.frame_every=1"};
+  std::vector<std::string> first = {"run", "--out", dir, "--set", "servo.max_iterations=4"};
+  first.insert(first.end(), small.begin(), small.end());
+  ASSERT_LE(test::RunPmvs(first, {}, dir + ".1.txt", dir + ".1.txt"), 1)
+      << test::Slurp(dir + ".1.txt");
+  ASSERT_TRUE(fs::exists(dir + "/frames/frame_00003.png"));
+  ASSERT_TRUE(fs::exists(dir + "/final.png"));
+  const std::string log_before = test::Slurp(dir + "/log.csv");
+  const std::string summary_before = test::Slurp(dir + "/summary.json");
+
+  std::vector<std::string> second = {"run", test::SourcePath("scenarios/paper_b2_6dof.yaml"),
+                                     "--out", dir, "--no-frames", "--set",
+                                     "servo.max_iterations=2"};
+  second.insert(second.end(), small.begin(), small.end());
+  EXPECT_EQ(test::RunPmvs(second, {}, dir + ".2.txt", dir + ".2.err"), 2);
+  const std::string err = test::Slurp(dir + ".2.err");
+  EXPECT_EQ(err.rfind("pmvs: error: " + dir + ": holds the outputs of another run (log.csv, ", 0),
+            0u)
+      << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_EQ(test::Slurp(dir + "/log.csv"), log_before);
+  EXPECT_EQ(test::Slurp(dir + "/summary.json"), summary_before);
+  EXPECT_TRUE(fs::exists(dir + "/frames/frame_00003.png"));
+
+  second.push_back("--force");
+  ASSERT_LE(test::RunPmvs(second, {}, dir + ".3.txt", dir + ".3.txt"), 1)
+      << test::Slurp(dir + ".3.txt");
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(dir)) left.push_back(e.path().filename().string());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{".pmvs.lock", "log.csv", "summary.json"}));
+  const nlohmann::json s = nlohmann::json::parse(test::Slurp(dir + "/summary.json"));
+  EXPECT_EQ(s["status"], "max_iterations");
+  EXPECT_EQ(s["iterations"].get<int>(), 2);
+  EXPECT_EQ(test::ExpectCompleteCsv(dir + "/log.csv"), 2);  // one row per frame
+  // output.overwrite: true is --force, from the scenario.
+  second.pop_back();
+  second.insert(second.end(), {"--set", "output.overwrite=true"});
+  EXPECT_LE(test::RunPmvs(second, {}, dir + ".4.txt", dir + ".4.txt"), 1)
+      << test::Slurp(dir + ".4.txt");
 }
 
 class FullDisk : public ::testing::TestWithParam<bool> {};

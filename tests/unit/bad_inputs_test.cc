@@ -104,14 +104,25 @@ INSTANTIATE_TEST_SUITE_P(Catalogue, BadInput, ::testing::ValuesIn(LoadCases()));
 
 TEST(BadInputCatalogue, HasAtLeast25Cases) { EXPECT_GE(LoadCases().size(), 25u); }
 
-// An old summary.json is removed before the run is checked: a failed run never leaves a stale one.
+// With --force an old summary.json is removed before the run is checked: a failed run never
+// leaves a stale one. Without it, the folder holds another run and is refused, that run's
+// summary.json left as it was (docs/outputs.md).
 TEST(BadInputCatalogue, StaleSummaryIsRemovedOnFailure) {
   const std::string scratch = test::ScratchDir("bad_stale");
-  std::ofstream(scratch + "/summary.json") << "{\"status\": \"converged\"}\n";
-  const int rc = test::RunPmvs({"run", test::SourcePath("tests/bad_inputs/no_camera_scene.yaml"), "--out",
-                          scratch, "--quiet"},
-                         {}, scratch + "/o.txt", scratch + "/e.txt");
-  EXPECT_EQ(rc, 2);
+  const std::string old = "{\"status\": \"converged\"}\n";
+  std::ofstream(scratch + "/summary.json") << old;
+  const std::vector<std::string> args = {
+      "run", test::SourcePath("tests/bad_inputs/no_camera_scene.yaml"), "--out", scratch, "--quiet"};
+  EXPECT_EQ(test::RunPmvs(args, {}, scratch + "/o.txt", scratch + "/e.txt"), 2);
+  EXPECT_NE(test::Slurp(scratch + "/e.txt").find(scratch + ": holds the outputs of another run"),
+            std::string::npos)
+      << test::Slurp(scratch + "/e.txt");
+  EXPECT_EQ(test::Slurp(scratch + "/summary.json"), old);
+  std::vector<std::string> forced = args;
+  forced.push_back("--force");
+  EXPECT_EQ(test::RunPmvs(forced, {}, scratch + "/o.txt", scratch + "/e.txt"), 2);
+  EXPECT_NE(test::Slurp(scratch + "/e.txt").find("camera"), std::string::npos)
+      << test::Slurp(scratch + "/e.txt");
   EXPECT_FALSE(fs::exists(scratch + "/summary.json"));
   fs::remove_all(scratch);
 }
