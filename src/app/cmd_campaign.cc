@@ -9,6 +9,7 @@
 #include "campaign/campaign_config.h"
 #include "campaign/campaign_plan.h"
 #include "campaign/campaign_runner.h"
+#include "core/error.h"
 
 namespace pmvs::app {
 namespace {
@@ -17,6 +18,7 @@ struct CampaignArgs {
   std::string file, out, shard = "0/1";
   std::vector<std::string> sets;
   int jobs = 0;
+  bool jobs_given = false;  // else the number of CPUs
   bool resume = false, no_plot = false, quiet = false;
 };
 
@@ -36,7 +38,10 @@ int Campaign(const CampaignArgs& a) {
   opt.shard = campaign::ParseShard(a.shard);  // before anything else: a bad shard is exit 2
   const campaign::CampaignConfig c = campaign::LoadCampaign(a.file, a.sets);
   opt.out_dir = a.out;
-  opt.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (a.jobs_given && a.jobs < 1) {
+    throw InputError("--jobs " + std::to_string(a.jobs) + ": must be at least 1");
+  }
+  opt.jobs = a.jobs_given ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   opt.resume = a.resume;
   opt.plot = !a.no_plot;
   if (!a.quiet) {
@@ -52,7 +57,8 @@ CommandAction AddCampaignCommand(CLI::App& app) {
   CLI::App* c = app.add_subcommand("campaign", "Run a campaign: many servo runs from sampled poses");
   c->add_option("campaign", a->file, "campaign YAML (scenarios/campaigns/README.md)")->required();
   c->add_option("--out", a->out, "output folder: results.csv, summary.json, plots, runs/")->required();
-  c->add_option("--jobs,-j", a->jobs, "worker processes (default: the number of CPUs)");
+  c->add_option("--jobs,-j", a->jobs, "worker processes (default: the number of CPUs)")
+      ->each([a](const std::string&) { a->jobs_given = true; });
   c->add_option("--shard", a->shard, "run only the runs with run_id % N == i (default 0/1)");
   c->add_flag("--resume", a->resume, "continue the campaign in --out, skipping finished runs");
   c->add_option("--set", a->sets, "override a campaign key: key.path=value (repeatable)");

@@ -26,6 +26,8 @@ std::string Key(int p, int q) { return std::to_string(p) + std::to_string(q); }
 int RunMoments(const MomentsArgs& a) {
   const Intrinsics k{a.fx, a.fy, a.cx, a.cy};
   ValidateIntrinsics(k);
+  CheckFinite("--plane", a.plane);
+  CheckFinite("--zstar", {a.zstar});
   if (!(a.zstar > 0)) throw InputError("--zstar: must be positive, got " + std::to_string(a.zstar));
   Plane plane{0, 0, 1 / a.zstar};
   if (!a.plane.empty()) plane = {a.plane[0], a.plane[1], a.plane[2]};

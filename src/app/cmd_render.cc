@@ -28,6 +28,8 @@ bool EndsWith(const std::string& s, const std::string& t) {
 }
 
 int Render(const RenderArgs& a) {
+  CheckFinite("--joints", a.joints);
+  CheckFinite("--camera-pose", a.camera_pose);
   std::vector<std::string> sets = a.sets;
   if (!a.gl.empty()) sets.push_back("camera.gl=" + a.gl);
   // An MJCF scene is rendered with the default scenario's camera, texture and target.

@@ -11,6 +11,43 @@
 #include "robot/mujoco_handlers.h"
 
 namespace pmvs::app {
+void CheckFinite(const std::string& option, const std::vector<double>& values) {
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (!std::isfinite(values[i])) {
+      throw InputError(option + ": value " + std::to_string(i + 1) + " (" +
+                       (std::isnan(values[i]) ? "nan" : values[i] > 0 ? "inf" : "-inf") +
+                       ") must be a finite number");
+    }
+  }
+}
+
+namespace {
+
+// The message on one line: a control character in an echoed key, value or path (a newline in a
+// file name) is written as an escape, \n, \r, \t or \xHH (docs/reliability.md, "Exit codes").
+std::string OneLine(const std::string& text) {
+  std::string out;
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c < 0x20 || c == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", c);
+      out += buf;
+    } else {
+      out += ch;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 #define PMVS_COMMAND(factory) CommandAction factory(CLI::App& app);
 #include "app/command_list.inc"
 #undef PMVS_COMMAND
@@ -30,7 +67,7 @@ int main(int argc, char** argv) {
   try {
     pmvs::ActiveSimdPath();
   } catch (const pmvs::InputError& e) {
-    std::fprintf(stderr, "pmvs: error: %s\n", e.what());
+    std::fprintf(stderr, "pmvs: error: %s\n", OneLine(e.what()).c_str());
     return kExitUsage;
   }
   CLI::App app{"pmvs: photometric-moment visual servoing testbed"};
@@ -54,7 +91,7 @@ int main(int argc, char** argv) {
     // A bad argument: one line on stderr, like every other input error (docs/reliability.md).
     std::string msg = e.what();
     for (char& ch : msg) if (ch == '\n' || ch == '\r') ch = ' ';
-    std::fprintf(stderr, "pmvs: error: %s (see pmvs --help)\n", msg.c_str());
+    std::fprintf(stderr, "pmvs: error: %s (see pmvs --help)\n", OneLine(msg).c_str());
     return kExitUsage;
   }
   try {
@@ -68,19 +105,19 @@ int main(int argc, char** argv) {
     std::fputs(app.help().c_str(), stdout);
     return kExitUsage;
   } catch (const pmvs::InputError& e) {
-    std::fprintf(stderr, "pmvs: error: %s\n", e.what());
+    std::fprintf(stderr, "pmvs: error: %s\n", OneLine(e.what()).c_str());
     return kExitUsage;
   } catch (const pmvs::SetupError& e) {
-    std::fprintf(stderr, "pmvs: setup error: %s\n", e.what());
+    std::fprintf(stderr, "pmvs: setup error: %s\n", OneLine(e.what()).c_str());
     return kExitSetup;
   } catch (const pmvs::MathError& e) {
-    std::fprintf(stderr, "pmvs: error: %s\n", e.what());
+    std::fprintf(stderr, "pmvs: error: %s\n", OneLine(e.what()).c_str());
     return kExitUsage;
   } catch (const pmvs::MujocoError& e) {
-    std::fprintf(stderr, "pmvs: %s\n", e.what());  // "pmvs: MuJoCo error: <message>"
+    std::fprintf(stderr, "pmvs: %s\n", OneLine(e.what()).c_str());  // "pmvs: MuJoCo error: <message>"
     return kExitRunFailed;  // MuJoCo's own handler exits 1 too
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "pmvs: internal error: %s\n", e.what());
+    std::fprintf(stderr, "pmvs: internal error: %s\n", OneLine(e.what()).c_str());
     return kExitRunFailed;
   }
 }

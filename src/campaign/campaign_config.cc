@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cctype>
 #include <climits>
 #include <cstdio>
@@ -34,6 +35,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using strict_yaml::Context;
+
+// The most runs (and poses) a campaign may plan: its plan is held in memory, row by row.
+constexpr double kMaxCampaignRuns = 1e6;
 using strict_yaml::Fail;
 using strict_yaml::MapReader;
 
@@ -184,6 +188,10 @@ void Fields(FieldVisitor& v, SamplerConfig& s) {
   v.Enum("kind", s.kind, SamplerKindNames());
   v.Int("shells", s.shells, 1, 1000);
   v.Int("per_shell", s.per_shell, 1, 1000000);
+  // Bounded before a pose is drawn: shells x per_shell poses are held in memory.
+  v.Check(static_cast<double>(s.shells) * s.per_shell <= kMaxCampaignRuns, "per_shell",
+          "shells x per_shell must be at most 1000000 poses, got " + std::to_string(s.shells) +
+              " x " + std::to_string(s.per_shell));
   v.Bool("farther_only", s.farther_only);
   v.ListOf("poses", s.poses, {}, [](FieldVisitor& item, std::array<double, 6>& p, std::size_t) {
     item.Numbers("", p.data(), 6, AnyFinite(), false);
@@ -224,6 +232,15 @@ void Fields(FieldVisitor& v, CampaignConfig& c) {
   v.Enum("attribution", c.attribution, AttributionNames());
   v.Int("max_iterations", c.max_iterations, 1, INT_MAX);
   v.Bool("keep_logs", c.keep_logs);
+  const double runs = static_cast<double>(c.sampler.kind == SamplerKind::kList
+                                              ? c.sampler.poses.size()
+                                              : static_cast<std::size_t>(c.sampler.shells) *
+                                                    static_cast<std::size_t>(c.sampler.per_shell)) *
+                      static_cast<double>(std::max<std::size_t>(1, c.laws.size())) *
+                      static_cast<double>(std::max<std::size_t>(1, c.variants.size()));
+  v.Check(runs <= kMaxCampaignRuns, "laws",
+          "poses x laws x variants must be at most 1000000 runs, got " +
+              std::to_string(static_cast<long long>(runs)));
 }
 
 }  // namespace pmvs::campaign

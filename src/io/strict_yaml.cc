@@ -9,6 +9,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 #include "core/error.h"
 
@@ -276,7 +277,16 @@ void MapReader::Finish() const {
 
 YAML::Node LoadYamlText(const std::string& yaml_text, const std::string& source_name) {
   try {
-    return YAML::Load(yaml_text);
+    // One document: a second one (after "---") would otherwise be dropped unread, with whatever
+    // it sets or misspells.
+    std::vector<YAML::Node> docs = YAML::LoadAll(yaml_text);
+    if (docs.size() > 1) {
+      const int line = docs[1].Mark().line;  // -1 for an empty document
+      throw InputError(source_name + (line >= 0 ? ":" + std::to_string(line + 1) : "") +
+                       ": a second YAML document; a scenario or campaign file holds one (remove "
+                       "the \"---\" line before it)");
+    }
+    return docs.empty() ? YAML::Node() : docs[0];
   } catch (const YAML::ParserException& e) {
     throw InputError(source_name + ":" + std::to_string(e.mark.line + 1) + ":" +
                      std::to_string(e.mark.column + 1) + ": malformed YAML: " + e.msg);

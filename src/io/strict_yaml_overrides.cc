@@ -22,8 +22,9 @@ std::vector<std::string> SplitPath(const std::string& path) {
   return parts;
 }
 
+// At most 9 digits: every index that fits a sequence, and none that overflows std::stoul.
 bool IsIndex(const std::string& s) {
-  return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+  return !s.empty() && s.size() <= 9 && s.find_first_not_of("0123456789") == std::string::npos;
 }
 
 [[noreturn]] void Bad(const std::string& arg, const std::string& why) {

@@ -22,8 +22,11 @@ bool scenario_internal::IsValidName(const std::string& name) {
 }
 
 void Fields(FieldVisitor& v, CameraConfig& c) {
-  v.Int("width", c.width, 1, 16384);
-  v.Int("height", c.height, 1, 16384);
+  // At least 64 x 48: the smallest image on which every law runs with its default parameters
+  // (servo.pgm's final spread, 0.01 of the width, must reach half a pixel; servo.dom's border and
+  // orders need 40 pixels; the moment laws' features are not finite below about 8 x 6).
+  v.Int("width", c.width, 64, 16384);
+  v.Int("height", c.height, 48, 16384);
   v.Double("fovy_deg", c.fovy_deg, Range{0, 180, true, true, "must be a number in (0, 180)"});
   v.Double("rate_hz", c.rate_hz, Positive());
   v.Int("msaa", c.msaa, 0, 16);

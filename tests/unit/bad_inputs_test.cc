@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -124,6 +125,46 @@ TEST(BadInputCatalogue, StaleSummaryIsRemovedOnFailure) {
   EXPECT_NE(test::Slurp(scratch + "/e.txt").find("camera"), std::string::npos)
       << test::Slurp(scratch + "/e.txt");
   EXPECT_FALSE(fs::exists(scratch + "/summary.json"));
+  fs::remove_all(scratch);
+}
+
+// Exactly one line, "pmvs: error: ..." holding `what`, and exit 2.
+void ExpectOneErrorLine(int rc, const std::string& err, const std::string& what) {
+  EXPECT_EQ(rc, 2) << err;
+  EXPECT_EQ(err.rfind("pmvs: error: ", 0), 0u) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_NE(err.find(what), std::string::npos) << err;
+}
+
+// A raw newline (or another control character) in an echoed key, value or path is written as an
+// escape: the error stays one line (docs/reliability.md, "Exit codes").
+TEST(BadInputCatalogue, ControlCharactersInAMessageAreEscaped) {
+  const std::string scratch = test::ScratchDir("bad_newline");
+  const std::string e = scratch + "/e.txt";
+  int rc = test::RunPmvs({"run", "--out", scratch + "/out", "--quiet", "--set", "servo.gain=fa\nst"},
+                         {}, scratch + "/o.txt", e);
+  ExpectOneErrorLine(rc, test::Slurp(e), "servo.gain");
+  rc = test::RunPmvs({"run", "--out", scratch + "/out", "--quiet", "--set", "servo.ga\tin=1"}, {},
+                     scratch + "/o.txt", e);
+  ExpectOneErrorLine(rc, test::Slurp(e), "servo.ga\\tin");
+  rc = test::RunPmvs({"run", scratch + "/no\nsuch\x01.yaml", "--out", scratch + "/out", "--quiet"},
+                     {}, scratch + "/o.txt", e);
+  ExpectOneErrorLine(rc, test::Slurp(e), "no\\nsuch\\x01.yaml: scenario file not found");
+  fs::remove_all(scratch);
+}
+
+// A folder named summary.json where the run writes its summary: exit 2 naming it, before the
+// run (it was an internal error from the filesystem library).
+TEST(BadInputCatalogue, SummaryJsonThatIsAFolderIsAnInputError) {
+  const std::string scratch = test::ScratchDir("bad_summary_dir");
+  fs::create_directories(scratch + "/out/summary.json/inside");
+  const int rc = test::RunPmvs({"run", test::SourcePath("tests/bad_inputs/good.yaml"), "--out",
+                                scratch + "/out", "--quiet"},
+                               {}, scratch + "/o.txt", scratch + "/e.txt");
+  ExpectOneErrorLine(rc, test::Slurp(scratch + "/e.txt"),
+                     scratch + "/out/summary.json: is a folder");
+  EXPECT_TRUE(fs::exists(scratch + "/out/summary.json/inside"));
+  EXPECT_FALSE(fs::exists(scratch + "/out/log.csv"));
   fs::remove_all(scratch);
 }
 

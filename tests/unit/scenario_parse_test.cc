@@ -93,9 +93,9 @@ TEST(ScenarioParseTest, ErrorsNameTheKeyPath) {
   EXPECT_CONTAINS(ErrorOf("servo:\n  gainn: 1\n"), "scenarios/x.yaml: servo.gainn: unknown key");
   EXPECT_CONTAINS(ErrorOf("colour: red\n"), ": colour: unknown key");
   EXPECT_CONTAINS(ErrorOf("camera:\n  width: abc\n"),
-                  "camera.width: must be an integer in [1, 16384], got abc");
+                  "camera.width: must be an integer in [64, 16384], got abc");
   EXPECT_CONTAINS(ErrorOf("camera:\n  width: 0\n"),
-                  "camera.width: must be an integer in [1, 16384], got 0");
+                  "camera.width: must be an integer in [64, 16384], got 0");
   EXPECT_CONTAINS(ErrorOf("camera:\n  height: 2.5\n"), "camera.height:");
   EXPECT_CONTAINS(ErrorOf("camera:\n  fovy_deg: 180\n"), "camera.fovy_deg:");
   EXPECT_CONTAINS(ErrorOf("camera:\n  msaa: 32\n"), "camera.msaa: must be an integer in [0, 16]");
