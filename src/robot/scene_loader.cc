@@ -20,10 +20,33 @@ std::string ReadText(const std::string& path) {
   return ss.str();
 }
 
-// Sets attribute `attr` of the element <tag name="name" ...> in the XML text (adds it if absent).
-// A plain text edit keeps comments and formatting; our models never put '>' inside attributes.
+// `value` as the text of a double-quoted XML attribute (XML 1.0, section 2.4 and 3.3.3): the five
+// markup characters as entities, and tab, newline and carriage return as character references,
+// so that the parser gives back exactly `value` (a file name holding `"` cannot add attributes).
+std::string EscapeAttribute(const std::string& value) {
+  std::string out;
+  for (const char c : value) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      case '\t': out += "&#9;"; break;
+      case '\n': out += "&#10;"; break;
+      case '\r': out += "&#13;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+// Sets attribute `attr` of the element <tag name="name" ...> in the XML text (adds it if absent),
+// to `value` escaped (EscapeAttribute). A plain text edit keeps comments and formatting; our
+// models never put '>' inside attributes.
 void SetAttribute(std::string* xml, const std::string& tag, const std::string& name,
-                  const std::string& attr, const std::string& value, const std::string& file) {
+                  const std::string& attr, const std::string& raw, const std::string& file) {
+  const std::string value = EscapeAttribute(raw);
   const std::string key = "name=\"" + name + "\"";
   size_t pos = 0;
   while ((pos = xml->find("<" + tag, pos)) != std::string::npos) {

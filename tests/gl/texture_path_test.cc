@@ -1,0 +1,54 @@
+// Textures as the scene gets them (robot/scene_loader.cc, render/renderer.cc): a texture path is
+// attribute-escaped in the generated MJCF, so a file named to inject attributes, or holding `<`,
+// `&` or a newline, renders its own pixels.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "test_support.h"
+
+namespace pmvs {
+namespace {
+
+namespace fs = std::filesystem;
+
+// `pmvs render` of the default scenario at 80x60 with `texture` (written as a JSON string, which
+// is YAML, so any character reaches the parser as it is). Returns the exit code.
+int RenderWith(const std::string& dir, const std::string& texture, const std::string& png,
+               std::string* err) {
+  const std::string yaml = dir + "/scenario.yaml";
+  std::ofstream(yaml) << "texture: " << nlohmann::json(texture).dump() << "\n"
+                      << "camera: {width: 80, height: 60}\n";
+  const int rc = test::RunPmvs({"render", yaml, "--out", png}, {}, dir + "/out.txt",
+                               dir + "/err.txt");
+  *err = test::Slurp(dir + "/err.txt");
+  return rc;
+}
+
+TEST(TexturePath, MarkupInTheFileNameRendersTheFilesOwnPixels) {
+  const std::string dir = test::ScratchDir("texture_path");
+  const std::string plain = dir + "/plain.png";
+  fs::copy_file(test::SourcePath("textures/natural.png"), plain);
+  std::string err;
+  ASSERT_EQ(RenderWith(dir, plain, dir + "/plain_view.png", &err), 0) << err;
+  const std::string want = test::Slurp(dir + "/plain_view.png");
+  ASSERT_FALSE(want.empty());
+  // Before escaping, the first name made MuJoCo render its built-in checker board instead. (MuJoCo
+  // decodes a texture as PNG by its name's ending, so each name ends in ".png".)
+  for (const std::string name : {std::string("t.png\" builtin=\"checker\" rgb1=\"1 1 1\" "
+                                             "rgb2=\"0 0 0\" fileback=\"x.png"),
+                                 std::string("a<b&c'd>.png"), std::string("line\nbreak.png")}) {
+    const std::string path = dir + "/" + name;
+    fs::copy_file(plain, path);
+    const std::string view = dir + "/view.png";
+    fs::remove(view);
+    EXPECT_EQ(RenderWith(dir, path, view, &err), 0) << name << ": " << err;
+    EXPECT_EQ(test::Slurp(view), want) << name << ": not the file's own pixels";
+  }
+}
+
+}  // namespace
+}  // namespace pmvs
