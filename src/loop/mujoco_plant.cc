@@ -45,7 +45,14 @@ std::unique_ptr<ServoWorld> CreateServoWorld(const Scenario& s) {
   ro.height = s.camera.height;
   ro.msaa = s.camera.msaa;
   ro.backend = ResolveGlBackend(s.camera.gl);
-  w->renderer = std::make_unique<Renderer>(m, ro);
+  try {
+    w->renderer = std::make_unique<Renderer>(m, ro);
+  } catch (const InputError& e) {
+    // The renderer knows the texture by its MJCF name only: name the file too.
+    const std::string msg = e.what();
+    if (msg.rfind("texture target_tex ", 0) == 0) throw InputError(s.texture + ": " + msg);
+    throw;
+  }
   w->k = w->renderer->intrinsics(w->scene.camera_id);
   mj_forward(m, w->d());
   return w;

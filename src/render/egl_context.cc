@@ -159,6 +159,13 @@ class EglContext : public GlContext {
     const auto* version = get ? reinterpret_cast<const char*>(get(0x1F02)) : nullptr;   // GL_VERSION
     return "EGL " + platform_ + " " + (renderer ? renderer : "?") + ", GL " + (version ? version : "?");
   }
+  int MaxTextureSize() const override {
+    using GetIntegerv = void (*)(unsigned, int*);
+    auto get = reinterpret_cast<GetIntegerv>(egl_.GetProcAddress("glGetIntegerv"));
+    int size = 0;
+    if (get) get(0x0D33, &size);  // GL_MAX_TEXTURE_SIZE
+    return size;
+  }
 
  private:
   const Egl& egl_;

@@ -22,6 +22,9 @@ class GlContext {
   virtual GlBackend backend() const = 0;
   // GL_RENDERER and GL_VERSION, for logs.
   virtual std::string description() const = 0;
+  // GL_MAX_TEXTURE_SIZE: the largest width or height of a texture this context uploads (0 when
+  // it cannot be read). The context must be current.
+  virtual int MaxTextureSize() const = 0;
 };
 
 // Creates the context and makes it current. width x height is the size of the default framebuffer

@@ -41,6 +41,13 @@ class OsmesaContext : public GlContext {
     const auto* version = get ? reinterpret_cast<const char*>(get(GL_VERSION)) : nullptr;
     return std::string("OSMesa ") + (renderer ? renderer : "?") + ", GL " + (version ? version : "?");
   }
+  int MaxTextureSize() const override {
+    using GetIntegerv = void (*)(GLenum, GLint*);
+    auto get = reinterpret_cast<GetIntegerv>(OSMesaGetProcAddress("glGetIntegerv"));
+    GLint size = 0;
+    if (get) get(GL_MAX_TEXTURE_SIZE, &size);
+    return size;
+  }
 
  private:
   OSMesaContext ctx_ = nullptr;

@@ -42,6 +42,20 @@ Renderer::Renderer(mjModel* m, const RenderOptions& options) : model_(m), option
   if (options.width <= 0 || options.height <= 0) throw InputError("render size must be positive");
   gl_ = CreateGlContext(options.backend);
   BindBackendOnce(options.backend);
+  // A texture larger than the GL limit would not upload (GL_INVALID_VALUE, a MuJoCo warning) and
+  // render blank: refused before anything is rendered.
+  const int limit = gl_->MaxTextureSize();
+  for (int i = 0; i < m->ntex && limit > 0; ++i) {
+    const int w = m->tex_width[i];
+    const int h = m->tex_type[i] == mjTEXTURE_2D ? m->tex_height[i] : w;  // cube: square faces
+    if (w > limit || h > limit) {
+      const char* name = mj_id2name(m, mjOBJ_TEXTURE, i);
+      throw InputError(std::string("texture ") + (name ? name : std::to_string(i).c_str()) +
+                       " is " + std::to_string(w) + "x" + std::to_string(m->tex_height[i]) +
+                       " pixels, larger than this GL's limit of " + std::to_string(limit) +
+                       " (GL_MAX_TEXTURE_SIZE of " + GlBackendName(options.backend) + ")");
+    }
+  }
   m->vis.global.offwidth = std::max(m->vis.global.offwidth, options.width);
   m->vis.global.offheight = std::max(m->vis.global.offheight, options.height);
   m->vis.quality.offsamples = options.msaa;

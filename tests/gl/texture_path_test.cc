@@ -1,11 +1,13 @@
 // Textures as the scene gets them (robot/scene_loader.cc, render/renderer.cc): a texture path is
 // attribute-escaped in the generated MJCF, so a file named to inject attributes, or holding `<`,
-// `&` or a newline, renders its own pixels.
+// `&` or a newline, renders its own pixels; a texture larger than the GL's GL_MAX_TEXTURE_SIZE
+// is exit 2 naming the file, its size and the limit, instead of a blank target.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <string>
 
 #include "test_support.h"
@@ -38,7 +40,7 @@ TEST(TexturePath, MarkupInTheFileNameRendersTheFilesOwnPixels) {
   ASSERT_FALSE(want.empty());
   // Before escaping, the first name made MuJoCo render its built-in checker board instead. (MuJoCo
   // decodes a texture as PNG by its name's ending, so each name ends in ".png".)
-  for (const std::string name : {std::string("t.png\" builtin=\"checker\" rgb1=\"1 1 1\" "
+  for (const std::string& name : {std::string("t.png\" builtin=\"checker\" rgb1=\"1 1 1\" "
                                              "rgb2=\"0 0 0\" fileback=\"x.png"),
                                  std::string("a<b&c'd>.png"), std::string("line\nbreak.png")}) {
     const std::string path = dir + "/" + name;
@@ -48,6 +50,21 @@ TEST(TexturePath, MarkupInTheFileNameRendersTheFilesOwnPixels) {
     EXPECT_EQ(RenderWith(dir, path, view, &err), 0) << name << ": " << err;
     EXPECT_EQ(test::Slurp(view), want) << name << ": not the file's own pixels";
   }
+}
+
+TEST(TextureSize, AboveTheGlLimitIsExitTwoNamingFileSizeAndLimit) {
+  const std::string dir = test::ScratchDir("texture_size");
+  const std::string wide = dir + "/wide.png";
+  // 17000 x 2: above llvmpipe's 16384 (and every GL's minimum of 1024); a small file.
+  ASSERT_TRUE(cv::imwrite(wide, cv::Mat(2, 17000, CV_8UC3, cv::Scalar(200, 100, 50))));
+  std::string err;
+  EXPECT_EQ(RenderWith(dir, wide, dir + "/view.png", &err), 2) << err;
+  EXPECT_EQ(err.rfind("pmvs: error: " + wide + ": texture target_tex is 17000x2 pixels, larger "
+                      "than this GL's limit of ", 0),
+            0u)
+      << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_FALSE(fs::exists(dir + "/view.png"));
 }
 
 }  // namespace
