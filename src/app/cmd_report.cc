@@ -30,7 +30,7 @@ int Report(const ReportArgs& a) {
   std::vector<std::string> args;
   if (a.no_video) args.push_back("--no-video");
   args.insert(args.end(), {"--", a.run_dir});  // a folder named "-x" is not an option
-  const ScriptResult r = RunPythonScript("report.py", args);
+  const ScriptResult r = RunPythonScript("report.py", args, a.run_dir);
   if (!r.ok) {
     std::fprintf(stderr, "pmvs: the report could not be written (%s: %s)\n", r.command.c_str(),
                  r.error.c_str());

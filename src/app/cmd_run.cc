@@ -35,7 +35,7 @@ int Run(const RunArgs& a) {
               pe["translation_norm_mm"].get<double>(), pe["rotation_norm_deg"].get<double>(),
               r.out_dir.c_str());
   if (a.report || sc.output.report) {
-    const ScriptResult report = RunPythonScript("report.py", {"--", r.out_dir});
+    const ScriptResult report = RunPythonScript("report.py", {"--", r.out_dir}, r.out_dir);
     if (!report.ok) {
       std::fprintf(stderr, "pmvs: the report could not be written (%s: %s)\n",
                    report.command.c_str(), report.error.c_str());

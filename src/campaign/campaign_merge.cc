@@ -26,7 +26,7 @@ nlohmann::json ReadJson(const std::string& path) {
 }
 
 std::string WritePlots(const std::string& dir) {
-  const ScriptResult r = RunPythonScript("campaign_plot.py", {dir});
+  const ScriptResult r = RunPythonScript("campaign_plot.py", {dir}, dir);
   if (r.ok) return "";
   return "warning: the campaign plots were not written (" + r.command + ": " + r.error + ")";
 }

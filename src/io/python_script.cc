@@ -1,11 +1,13 @@
 #include "io/python_script.h"
 
 #include <spawn.h>
+#include <stdlib.h>
 #include <sys/wait.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 
 #include "io/share_dir.h"
 
@@ -22,7 +24,8 @@ std::string ScriptPath(const std::string& name) {
          "/scripts/" + name;
 }
 
-ScriptResult RunPythonScript(const std::string& name, const std::vector<std::string>& args) {
+ScriptResult RunPythonScript(const std::string& name, const std::vector<std::string>& args,
+                             const std::string& out_dir) {
   // -B: no __pycache__ beside the scripts' modules (the share folder is pmvs's, not the run's;
   // Python's command-line options, "-B").
   std::vector<std::string> words = {kPython, "-B", ScriptPath(name)};
@@ -35,9 +38,34 @@ ScriptResult RunPythonScript(const std::string& name, const std::vector<std::str
   }
   argv.push_back(nullptr);
   std::fflush(nullptr);  // what this process printed comes before the script's output
+  std::string scratch;
+  std::vector<std::string> env_words;
+  std::vector<char*> env;
+  if (!out_dir.empty()) {
+    scratch = out_dir + "/.pmvs-script-XXXXXX";
+    if (::mkdtemp(scratch.data()) == nullptr) {
+      r.error = "cannot make a temporary folder in " + out_dir + ": " + std::strerror(errno);
+      return r;
+    }
+    const char* const replaced[] = {"MPLCONFIGDIR=", "XDG_CACHE_HOME=", "XDG_CONFIG_HOME="};
+    for (char** e = environ; *e != nullptr; ++e) {
+      bool keep = true;
+      for (const char* v : replaced) keep = keep && std::strncmp(*e, v, std::strlen(v)) != 0;
+      if (keep) env_words.push_back(*e);
+    }
+    for (const char* v : replaced) env_words.push_back(v + scratch);
+    for (std::string& w : env_words) env.push_back(w.data());
+    env.push_back(nullptr);
+  }
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, kPython, nullptr, nullptr, argv.data(), environ);
+  const int rc =
+      posix_spawn(&pid, kPython, nullptr, nullptr, argv.data(), env.empty() ? environ : env.data());
+  const auto remove_scratch = [&] {
+    std::error_code ec;
+    if (!scratch.empty()) std::filesystem::remove_all(scratch, ec);
+  };
   if (rc != 0) {
+    remove_scratch();
     r.error = std::string("cannot start ") + kPython + ": " + std::strerror(rc);
     return r;
   }
@@ -45,9 +73,10 @@ ScriptResult RunPythonScript(const std::string& name, const std::vector<std::str
   while (waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) {  // a signal handler without SA_RESTART (loop/interrupt.h) interrupts it
       r.error = std::string("waitpid: ") + std::strerror(errno);
-      return r;
+      return r;  // the script may still run: its folder stays
     }
   }
+  remove_scratch();
   if (WIFEXITED(status)) {
     r.ok = WEXITSTATUS(status) == 0;
     if (!r.ok) r.error = "exit status " + std::to_string(WEXITSTATUS(status));

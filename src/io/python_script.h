@@ -24,6 +24,10 @@ struct ScriptResult {
 // Runs kPython -B ScriptPath(NAME) ARGS... (-B: no bytecode written beside the scripts) with this
 // process's stdout, stderr and environment and waits for it. Never throws; a script that cannot
 // start or fails is reported in the result.
-ScriptResult RunPythonScript(const std::string& name, const std::vector<std::string>& args);
+// With `out_dir` (the folder the script writes into), matplotlib's config and cache folder
+// (MPLCONFIGDIR) and the XDG cache and config folders point at a temporary folder made inside it
+// and removed afterwards: the script writes nothing under HOME (README, "Outputs").
+ScriptResult RunPythonScript(const std::string& name, const std::vector<std::string>& args,
+                             const std::string& out_dir = "");
 
 }  // namespace pmvs

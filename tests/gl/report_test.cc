@@ -91,8 +91,19 @@ TEST(ReportCommand, ShortRunReportLoadsInChromium) {
   EXPECT_TRUE(fs::exists(run + "/frames/overview_00000.png"));
   EXPECT_TRUE(fs::exists(run + "/frames/overview_00050.png"));
 
-  r = Sh(Pmvs() + " report " + run);
+  // The report writes nothing outside its folder (matplotlib's cache and config included), and
+  // leaves no temporary folder in it: HOME is a fresh, read-only folder without XDG overrides.
+  const std::string home = dir + "/home";
+  fs::create_directories(home);
+  fs::permissions(home, fs::perms::owner_read | fs::perms::owner_exec);
+  r = Sh("env -u MPLCONFIGDIR -u XDG_CACHE_HOME -u XDG_CONFIG_HOME HOME=" + home + " " + Pmvs() +
+         " report " + run);
   ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_TRUE(fs::is_empty(home)) << "pmvs report wrote into HOME";
+  for (const auto& e : fs::directory_iterator(run)) {
+    EXPECT_EQ(e.path().filename().string().rfind(".pmvs-script-", 0), std::string::npos)
+        << e.path() << " was left";
+  }
   const std::string rep = run + "/report";
   for (const char* f :
        {"fig2a_initial", "fig2b_desired", "fig2c_feature_errors", "fig2d_velocity", "fig2e_pose",
