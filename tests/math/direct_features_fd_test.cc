@@ -8,7 +8,9 @@
 //     with its own column dG / dlambda against (G(lambda + d) - G(lambda - d)) / (2 d);
 //   - the discrete orthogonal moments of each family at the orders the order strategy uses
 //     (servo.dom: order_min 4 to order_max 8, and the cap 20 that stalls raise it to), the
-//     family's parameters placed from the image at P and held for P +- v dt.
+//     family's parameters placed from the image at P and held for P +- v dt;
+//   - the pure luminance of Collewet & Marchand (features/luminance.h, eq. 12-13), its gradient
+//     from ViSP's derivative filter, at the same three poses (not only fronto-parallel).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,6 +20,7 @@
 #include "core/plane_warp.h"
 #include "core/pose.h"
 #include "features/gaussian_mixture.h"
+#include "features/luminance.h"
 #include "features/orthogonal_moments.h"
 #include "test_support.h"
 
@@ -137,6 +140,22 @@ INSTANTIATE_TEST_SUITE_P(
       return std::string(Case(std::get<0>(info.param)).name) + "_" +
              DomFamilyName(std::get<1>(info.param)) + "_" + std::to_string(std::get<2>(info.param));
     });
+
+class LuminanceFd : public ::testing::TestWithParam<int> {};
+
+TEST_P(LuminanceFd, InteractionMatchesFiniteDifferences) {
+  const PoseCase& c = Case(GetParam());
+  constexpr int kBorder = 10;
+  const LuminanceFeature f = ComputeLuminance(Render(c.c_T_o), kK, PlaneFromPose(c.c_T_o), kBorder);
+  const double err = WorstColumnError(c.c_T_o, f.L, [&](const Eigen::Isometry3d& P) {
+    return LuminanceValues(Render(P), kBorder);
+  });
+  std::printf("[fd] luminance %s (%zd pixels): %.2e\n", c.name, f.s.size(), err);
+  EXPECT_LT(err, kLimit);
+}
+
+INSTANTIATE_TEST_SUITE_P(Poses, LuminanceFd, ::testing::Values(0, 1, 2),
+                         [](const auto& info) { return std::string(Case(info.param).name); });
 
 }  // namespace
 }  // namespace pmvs
