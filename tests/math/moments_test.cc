@@ -149,6 +149,7 @@ TEST(MomentsTest, BadInputGivesTypedErrors) {
   EXPECT_THROW(ComputeMoments(img, Intrinsics{500, -1, 5, 5}, opt), InputError);
   try {
     ComputeMoments(img, Intrinsics{-3, 500, 5, 5}, opt);
+    ADD_FAILURE() << "a negative fx was accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("fx"), std::string::npos) << e.what();
   }
