@@ -83,7 +83,13 @@ add_test(NAME results_md_is_current COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DI
 # this fail until the results are regenerated (or shown unaltered and their provenance rewritten).
 add_test(NAME results_provenance_is_current
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/provenance check --pmvs $<TARGET_FILE:pmvs>)
-set_tests_properties(python_report_code results_md_is_current results_provenance_is_current PROPERTIES LABELS "unit;python"
+# The checker itself (tests/provenance/): a planted stale provenance and a results.csv without one
+# fail it, a current one passes.
+add_test(NAME provenance_checker_finds_stale_results
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/provenance/provenance_check_test.sh ${PROJECT_SOURCE_DIR}
+    $<TARGET_FILE:pmvs>)
+set_tests_properties(python_report_code results_md_is_current results_provenance_is_current
+  provenance_checker_finds_stale_results PROPERTIES LABELS "unit;python"
   ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
 
 # tests/pymodule: pytest tests of the Python module (`import pmvs`, docs/python.md) against the
