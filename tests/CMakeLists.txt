@@ -22,9 +22,11 @@ function(pmvs_add_tests dir labels libs needs_cli)
     endif()
     gtest_discover_tests(${name} TEST_LIST ${name}_TESTS DISCOVERY_TIMEOUT 60)
     # gtest_discover_tests keeps only the first label of a list: set them all after discovery.
+    # A GTEST_SKIP (e.g. a case that needs root to mount a tmpfs) is reported by ctest as
+    # skipped, not passed.
     set(_labels_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
     file(WRITE ${_labels_file}
-      "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${labels}\")\nendif()\n")
+      "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${labels}\"\n    SKIP_REGULAR_EXPRESSION \"\\\\[  SKIPPED \\\\]\")\nendif()\n")
     set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${_labels_file})
   endforeach()
 endfunction()
@@ -116,7 +118,7 @@ if(TARGET pmvs_python)
   add_test(NAME install.readonly_users
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/readonly_users_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
   set_tests_properties(install.readonly_users PROPERTIES LABELS "install;gl;python" TIMEOUT 600
-    RESOURCE_LOCK pmvs_install)
+    RESOURCE_LOCK pmvs_install SKIP_RETURN_CODE 77)
   # The .deb packages installed into this machine with apt, used, removed (skips without apt).
   add_test(NAME install.deb_packages
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_packages_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})

@@ -3,7 +3,7 @@
 # users at the same time (docs/install.md, "A read-only install"). `cmake --install` into a
 # temporary prefix, chmod -R a-w, then, as root, each session (readonly_user_session.sh) runs
 # with root's rights dropped (setpriv) as nobody and as a second uid with no account, each in a
-# folder of its own with HOME and TMPDIR inside it; not as root, both run as this user. After
+# folder of its own with HOME and TMPDIR inside it; not as root it says skipped (exit 77). After
 # both: the share folder is byte for byte what cmake --install wrote, nothing in the prefix
 # changed, both TMPDIRs are empty, no .pmvs_* or MUJOCO_LOG.TXT file exists anywhere under the
 # test's folder, the users wrote nothing in /tmp, /var/tmp or /dev/shm outside it, and the two
@@ -35,8 +35,10 @@ if [ "$(id -u)" = 0 ]; then
   command -v setpriv >/dev/null || { echo "install.readonly_users: no setpriv to drop root" >&2; exit 1; }
   users=(65534:65534 64999:64999)  # nobody, and a uid with no account at all
 else
-  users=("$(id -u):$(id -g)" "$(id -u):$(id -g)")
-  echo "not root: both sessions run as uid $(id -u)"
+  # Two users of one prefix need two uids: without root this is not the test, so it says skipped
+  # (ctest's SKIP_RETURN_CODE 77) rather than pass in a weaker form.
+  echo "install.readonly_users: skipped: needs root to run the sessions as two other uids"
+  exit 77
 fi
 session() {  # index role
   local ids=${users[$1]} dir=$tmp/user$1
