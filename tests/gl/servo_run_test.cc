@@ -118,12 +118,13 @@ TEST_P(PaperScenarioTest, ShortenedRunDecreasesWithoutOscillationAndConverges) {
 // at the edge of the convergence domain, and at 320x240 it diverges. Nor does B2's |e| fall
 // monotonically: around frame 50 the texture's second-order moments pass near isotropy, where
 // alpha = atan2(2 mu11, mu20 - mu02) / 2 is ill-defined, and e_alpha jumps by ~1.2 rad in one
-// frame before the servo recovers (README, "The paper's experiments").
+// frame before the servo recovers (README, "The paper's experiments"): that one rise is 1.33
+// |e0| (measured), so B2's bound is 2 |e0|, which a servo that oscillates would exceed.
 INSTANTIATE_TEST_SUITE_P(
     Paper, PaperScenarioTest,
     ::testing::Values(PaperCase{"scenarios/paper_sim_6dof.yaml", 600, 1.0, 0.1, true, 0.02},
                       PaperCase{"scenarios/paper_b1_4dof.yaml", 1200, 1.0, 0.1, true, 0.02},
-                      PaperCase{"scenarios/paper_b2_6dof.yaml", 600, 1.0, 0.1, false, INFINITY}));
+                      PaperCase{"scenarios/paper_b2_6dof.yaml", 600, 1.0, 0.1, false, 2.0}));
 
 TEST(BaselinesTest, LuminanceConvergesOnViSPsExampleAndFailsFromThePapersDisplacement) {
   const RunResult ok = RunScenario("scenarios/visp_photometric_example.yaml", {}, "lum_ok");
@@ -145,7 +146,8 @@ TEST(BaselinesTest, HybridSwitchesAndEndsMoreAccurateThanMoments) {
               h.summary["law_details"]["switch_iteration"].get<int>());
   EXPECT_TRUE(h.summary["law_details"]["switched"].get<bool>());
   EXPECT_GT(h.summary["law_details"]["switch_iteration"].get<int>(), 0);
-  EXPECT_LT(FinalMm(h), FinalMm(m));
+  // Measured: 0.0033 mm against 0.070 mm; more accurate means at least 5 times here.
+  EXPECT_LT(FinalMm(h), 0.2 * FinalMm(m));
 }
 
 }  // namespace
