@@ -98,19 +98,19 @@ def test_max_iterations_truncates_and_closing_early_interrupts(tmp_path):
     assert summary["status"] == "interrupted" and summary["iterations"] == 0
 
 
-def test_the_session_example_reproduces_the_cpp_law():
+def test_the_session_example_reproduces_the_cpp_law(tmp_path):
     sys.path.insert(0, os.path.join(ROOT, "examples", "python"))
     from session_loop import proportional_run
     sets = ["camera.width=320", "camera.height=240"]
     py = proportional_run(sets)
-    cpp = pmvs.run(None, set=sets).summary
+    cpp = pmvs.run(None, out=tmp_path / "cpp", set=sets).summary
     assert py["status"] == cpp["status"]
     assert abs(py["final_pose_error"]["translation_norm_mm"] -
                cpp["final_pose_error"]["translation_norm_mm"]) < 0.01
 
 
-def test_run_log_arrays_are_typed():
-    r = pmvs.run(None, set=SMALL)
+def test_run_log_arrays_are_typed(tmp_path):
+    r = pmvs.run(None, out=tmp_path / "run", set=SMALL)
     assert r.log["error_norm"].dtype == np.float64
     assert r.log["law_status"].dtype.kind == "U" and r.log["law_status"][0] == "ok"
     assert len(r.log["iteration"]) == r.summary["iterations"] + (
