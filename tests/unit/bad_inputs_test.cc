@@ -3,6 +3,7 @@
 // that contains the expected text (naming the file, key or value), and no summary.json in the
 // output folder. docs/reliability.md, "Errors and statuses".
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -165,6 +166,24 @@ TEST(BadInputCatalogue, SummaryJsonThatIsAFolderIsAnInputError) {
                      scratch + "/out/summary.json: is a folder");
   EXPECT_TRUE(fs::exists(scratch + "/out/summary.json/inside"));
   EXPECT_FALSE(fs::exists(scratch + "/out/log.csv"));
+  fs::remove_all(scratch);
+}
+
+// A FIFO (no writer: reading it would wait) and a loop of symbolic links as the texture: exit 2
+// with one line at once, no wait.
+TEST(BadInputCatalogue, FifoAndLinkLoopTexturesAreRefused) {
+  const std::string scratch = test::ScratchDir("bad_texture_files");
+  ASSERT_EQ(mkfifo((scratch + "/fifo.png").c_str(), 0644), 0);
+  fs::create_symlink(scratch + "/loop_b.png", scratch + "/loop_a.png");
+  fs::create_symlink(scratch + "/loop_a.png", scratch + "/loop_b.png");
+  for (const char* name : {"fifo.png", "loop_a.png"}) {
+    const int rc = test::RunPmvs({"run", test::SourcePath("tests/bad_inputs/good.yaml"), "--out",
+                                  scratch + "/out", "--quiet", "--set",
+                                  "texture=" + scratch + "/" + name},
+                                 {}, scratch + "/o.txt", scratch + "/e.txt");
+    ExpectOneErrorLine(rc, test::Slurp(scratch + "/e.txt"), std::string("texture: file not found: ") +
+                                                                scratch + "/" + name);
+  }
   fs::remove_all(scratch);
 }
 

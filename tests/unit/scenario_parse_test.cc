@@ -281,5 +281,14 @@ TEST(ScenarioParseTest, DeprecatedMomentKeysReadIntoTheMomentsBlock) {
   EXPECT_FALSE(d.intensity_compensation);
 }
 
+// Texts a new user may meet: a UTF-8 byte order mark reads as the same scenario; 10^5 levels of
+// nested sequences are one InputError, not a crash.
+TEST(ScenarioParseTest, ByteOrderMarkAndDeepNesting) {
+  const Scenario bom = ParseScenario("\xEF\xBB\xBFservo:\n  gain: 0.7\n", "scenarios/x.yaml", {});
+  EXPECT_DOUBLE_EQ(bom.servo.gain, 0.7);
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']') + "\n";
+  EXPECT_FALSE(ErrorOf(deep).empty());
+}
+
 }  // namespace
 }  // namespace pmvs
