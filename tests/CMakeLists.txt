@@ -22,9 +22,11 @@ function(pmvs_add_tests dir labels libs needs_cli)
     endif()
     gtest_discover_tests(${name} TEST_LIST ${name}_TESTS DISCOVERY_TIMEOUT 60)
     # gtest_discover_tests keeps only the first label of a list: set them all after discovery.
+    # A GTEST_SKIP (e.g. a case that needs root to mount a tmpfs) is reported by ctest as
+    # skipped, not passed.
     set(_labels_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
     file(WRITE ${_labels_file}
-      "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${labels}\")\nendif()\n")
+      "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${labels}\"\n    SKIP_REGULAR_EXPRESSION \"\\\\[  SKIPPED \\\\]\")\nendif()\n")
     set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${_labels_file})
   endforeach()
 endfunction()
@@ -83,7 +85,13 @@ add_test(NAME results_md_is_current COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DI
 # this fail until the results are regenerated (or shown unaltered and their provenance rewritten).
 add_test(NAME results_provenance_is_current
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/provenance check --pmvs $<TARGET_FILE:pmvs>)
-set_tests_properties(python_report_code results_md_is_current results_provenance_is_current PROPERTIES LABELS "unit;python"
+# The checker itself (tests/provenance/): a planted stale provenance and a results.csv without one
+# fail it, a current one passes.
+add_test(NAME provenance_checker_finds_stale_results
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/provenance/provenance_check_test.sh ${PROJECT_SOURCE_DIR}
+    $<TARGET_FILE:pmvs>)
+set_tests_properties(python_report_code results_md_is_current results_provenance_is_current
+  provenance_checker_finds_stale_results PROPERTIES LABELS "unit;python"
   ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
 
 # tests/pymodule: pytest tests of the Python module (`import pmvs`, docs/python.md) against the
@@ -110,7 +118,7 @@ if(TARGET pmvs_python)
   add_test(NAME install.readonly_users
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/readonly_users_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
   set_tests_properties(install.readonly_users PROPERTIES LABELS "install;gl;python" TIMEOUT 600
-    RESOURCE_LOCK pmvs_install)
+    RESOURCE_LOCK pmvs_install SKIP_RETURN_CODE 77)
   # The .deb packages installed into this machine with apt, used, removed (skips without apt).
   add_test(NAME install.deb_packages
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_packages_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})

@@ -15,7 +15,7 @@ namespace {
 struct RunArgs {
   std::string scenario, out, gl;
   std::vector<std::string> sets;
-  bool quiet = false, no_frames = false, report = false, video = false;
+  bool quiet = false, no_frames = false, report = false, video = false, force = false;
 };
 
 int Run(const RunArgs& a) {
@@ -27,6 +27,7 @@ int Run(const RunArgs& a) {
   opt.progress = !a.quiet;
   opt.write_frames = !a.no_frames;
   opt.video = a.video;
+  opt.force = a.force;
   const RunResult r = RunServo(sc, opt);
   const auto& pe = r.summary["final_pose_error"];
   std::printf("%s: %s after %d iterations, final error %.3f mm, %.4f deg -> %s/summary.json\n",
@@ -34,7 +35,7 @@ int Run(const RunArgs& a) {
               pe["translation_norm_mm"].get<double>(), pe["rotation_norm_deg"].get<double>(),
               r.out_dir.c_str());
   if (a.report || sc.output.report) {
-    const ScriptResult report = RunPythonScript("report.py", {"--", r.out_dir});
+    const ScriptResult report = RunPythonScript("report.py", {"--", r.out_dir}, r.out_dir);
     if (!report.ok) {
       std::fprintf(stderr, "pmvs: the report could not be written (%s: %s)\n",
                    report.command.c_str(), report.error.c_str());
@@ -57,6 +58,8 @@ CommandAction AddRunCommand(CLI::App& app) {
   c->add_option("--gl", a->gl, "GL backend: osmesa or egl (default: $PMVS_GL or osmesa)");
   c->add_flag("--quiet", a->quiet, "no progress output");
   c->add_flag("--no-frames", a->no_frames, "write no images (log and summary only)");
+  c->add_flag("--force", a->force,
+              "replace the outputs of an earlier run in the output folder (else refused)");
   c->add_flag("--report", a->report, "write RUN_DIR/report/ at the end (scripts/report.py)");
   c->add_flag("--video", a->video,
               "also render the overview camera to frames/overview_*.png (for report/run.mp4)");

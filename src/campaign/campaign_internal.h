@@ -34,10 +34,18 @@ struct PoolResult {
   double wall_s = 0;
 };
 
+// The row of run r before it runs: its id, law, variant and pose (the first 14 cells).
+ResultRow RowFor(const CampaignConfig& c, const RunSpec& r);
+
 // Runs plan->pending with at most opt.jobs workers at a time, appending each finished run's row to
 // results.csv and to plan->kept, until all are done or a SIGINT or SIGTERM arrives (then the
 // running workers are told to stop and no new one starts).
 PoolResult RunWorkers(const CampaignConfig& c, const CampaignOptions& opt, Plan* plan);
+
+// Throws InputError naming the first of the campaign folder's files (campaign.json, results.csv,
+// summary.json, runs/, the plot) that is a symbolic link: nothing is written through a link
+// (io/atomic_file.h).
+void RefuseFolderLinks(const std::string& dir);
 
 // results.csv (sorted), summary.json and, when plot is set, the plots. Returns the warnings.
 std::vector<std::string> FinishFolder(const CampaignConfig& c, const std::string& dir,

@@ -26,9 +26,16 @@ nlohmann::json ReadJson(const std::string& path) {
 }
 
 std::string WritePlots(const std::string& dir) {
-  const ScriptResult r = RunPythonScript("campaign_plot.py", {dir});
+  const ScriptResult r = RunPythonScript("campaign_plot.py", {dir}, dir);
   if (r.ok) return "";
   return "warning: the campaign plots were not written (" + r.command + ": " + r.error + ")";
+}
+
+void RefuseFolderLinks(const std::string& dir) {
+  for (const char* name : {"campaign.json", "results.csv", "summary.json", "runs",
+                           "success_vs_displacement.png"}) {
+    RefuseLink(dir + "/" + name);
+  }
 }
 
 std::vector<std::string> FinishFolder(const CampaignConfig& c, const std::string& dir,
@@ -72,6 +79,7 @@ CampaignOutcome MergeCampaigns(const std::vector<std::string>& dirs, const std::
   }
   const CampaignConfig c = FromJson(config);
   CheckWritableDir(out_dir);
+  RefuseFolderLinks(out_dir);
   const OutputLock lock(out_dir);
   std::vector<ResultRow> all;
   for (auto& [id, r] : rows) all.push_back(r);

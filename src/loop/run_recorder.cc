@@ -31,10 +31,48 @@ std::string FramePath(const std::string& dir, const char* stem, int i) {
 
 }  // namespace
 
-std::string RunRecorder::CheckOutput(const std::string& dir, const RunOptions& opt) {
+const char* const RunRecorder::kRunFiles[] = {"log.csv",     "summary.json", "desired.png",
+                                              "initial.png", "final.png",    "final_diff.png",
+                                              "frames",      "report"};
+
+std::string RunRecorder::CheckOutput(const std::string& dir, const RunOptions& opt,
+                                     bool overwrite) {
+  namespace fs = std::filesystem;
   CheckWritableDir(dir);
-  std::filesystem::remove(dir + "/summary.json");
-  if (opt.write_frames) CheckWritableDir(dir + "/frames");
+  // Nothing a run writes may be a link to a file elsewhere (io/atomic_file.h); run.log is the
+  // campaign's record of its worker (campaign_workers.cc).
+  for (const char* name : kRunFiles) RefuseLink(dir + "/" + name);
+  RefuseLink(dir + "/run.log");
+  RefuseLinksIn(dir + "/frames");
+  RefuseLinksIn(dir + "/report");
+  const std::string summary = dir + "/summary.json";
+  std::error_code ec;
+  if (fs::is_directory(fs::symlink_status(summary, ec))) {
+    throw InputError(summary + ": is a folder; a run writes its summary there (remove it, or "
+                               "choose another --out)");
+  }
+  // A run folder holds one run: another run's files are not mixed with this one's.
+  std::vector<std::string> found;
+  for (const char* name : kRunFiles) {
+    const std::string path = dir + "/" + name;
+    if (!fs::exists(fs::symlink_status(path, ec))) continue;
+    if (std::string(name) == "frames" && fs::is_directory(path, ec) && fs::is_empty(path, ec)) {
+      continue;
+    }
+    found.push_back(name);
+  }
+  if (!found.empty() && !overwrite) {
+    std::string names;
+    for (const std::string& n : found) names += (names.empty() ? "" : ", ") + n;
+    throw InputError(dir + ": holds the outputs of another run (" + names +
+                     "); use --force (or output.overwrite: true) to replace them, or choose "
+                     "another --out");
+  }
+  for (const std::string& name : found) {
+    fs::remove_all(dir + "/" + name, ec);
+    if (ec) throw InputError(dir + "/" + name + ": cannot remove it: " + ec.message());
+  }
+  if (opt.write_frames) CheckOwnDir(dir + "/frames");
   return dir;
 }
 

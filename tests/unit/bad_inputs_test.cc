@@ -3,9 +3,11 @@
 // that contains the expected text (naming the file, key or value), and no summary.json in the
 // output folder. docs/reliability.md, "Errors and statuses".
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -104,15 +106,84 @@ INSTANTIATE_TEST_SUITE_P(Catalogue, BadInput, ::testing::ValuesIn(LoadCases()));
 
 TEST(BadInputCatalogue, HasAtLeast25Cases) { EXPECT_GE(LoadCases().size(), 25u); }
 
-// An old summary.json is removed before the run is checked: a failed run never leaves a stale one.
+// With --force an old summary.json is removed before the run is checked: a failed run never
+// leaves a stale one. Without it, the folder holds another run and is refused, that run's
+// summary.json left as it was (docs/outputs.md).
 TEST(BadInputCatalogue, StaleSummaryIsRemovedOnFailure) {
   const std::string scratch = test::ScratchDir("bad_stale");
-  std::ofstream(scratch + "/summary.json") << "{\"status\": \"converged\"}\n";
-  const int rc = test::RunPmvs({"run", test::SourcePath("tests/bad_inputs/no_camera_scene.yaml"), "--out",
-                          scratch, "--quiet"},
-                         {}, scratch + "/o.txt", scratch + "/e.txt");
-  EXPECT_EQ(rc, 2);
+  const std::string old = "{\"status\": \"converged\"}\n";
+  std::ofstream(scratch + "/summary.json") << old;
+  const std::vector<std::string> args = {
+      "run", test::SourcePath("tests/bad_inputs/no_camera_scene.yaml"), "--out", scratch, "--quiet"};
+  EXPECT_EQ(test::RunPmvs(args, {}, scratch + "/o.txt", scratch + "/e.txt"), 2);
+  EXPECT_NE(test::Slurp(scratch + "/e.txt").find(scratch + ": holds the outputs of another run"),
+            std::string::npos)
+      << test::Slurp(scratch + "/e.txt");
+  EXPECT_EQ(test::Slurp(scratch + "/summary.json"), old);
+  std::vector<std::string> forced = args;
+  forced.push_back("--force");
+  EXPECT_EQ(test::RunPmvs(forced, {}, scratch + "/o.txt", scratch + "/e.txt"), 2);
+  EXPECT_NE(test::Slurp(scratch + "/e.txt").find("camera"), std::string::npos)
+      << test::Slurp(scratch + "/e.txt");
   EXPECT_FALSE(fs::exists(scratch + "/summary.json"));
+  fs::remove_all(scratch);
+}
+
+// Exactly one line, "pmvs: error: ..." holding `what`, and exit 2.
+void ExpectOneErrorLine(int rc, const std::string& err, const std::string& what) {
+  EXPECT_EQ(rc, 2) << err;
+  EXPECT_EQ(err.rfind("pmvs: error: ", 0), 0u) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_NE(err.find(what), std::string::npos) << err;
+}
+
+// A raw newline (or another control character) in an echoed key, value or path is written as an
+// escape: the error stays one line (docs/reliability.md, "Exit codes").
+TEST(BadInputCatalogue, ControlCharactersInAMessageAreEscaped) {
+  const std::string scratch = test::ScratchDir("bad_newline");
+  const std::string e = scratch + "/e.txt";
+  int rc = test::RunPmvs({"run", "--out", scratch + "/out", "--quiet", "--set", "servo.gain=fa\nst"},
+                         {}, scratch + "/o.txt", e);
+  ExpectOneErrorLine(rc, test::Slurp(e), "servo.gain");
+  rc = test::RunPmvs({"run", "--out", scratch + "/out", "--quiet", "--set", "servo.ga\tin=1"}, {},
+                     scratch + "/o.txt", e);
+  ExpectOneErrorLine(rc, test::Slurp(e), "servo.ga\\tin");
+  rc = test::RunPmvs({"run", scratch + "/no\nsuch\x01.yaml", "--out", scratch + "/out", "--quiet"},
+                     {}, scratch + "/o.txt", e);
+  ExpectOneErrorLine(rc, test::Slurp(e), "no\\nsuch\\x01.yaml: scenario file not found");
+  fs::remove_all(scratch);
+}
+
+// A folder named summary.json where the run writes its summary: exit 2 naming it, before the
+// run (it was an internal error from the filesystem library).
+TEST(BadInputCatalogue, SummaryJsonThatIsAFolderIsAnInputError) {
+  const std::string scratch = test::ScratchDir("bad_summary_dir");
+  fs::create_directories(scratch + "/out/summary.json/inside");
+  const int rc = test::RunPmvs({"run", test::SourcePath("tests/bad_inputs/good.yaml"), "--out",
+                                scratch + "/out", "--quiet"},
+                               {}, scratch + "/o.txt", scratch + "/e.txt");
+  ExpectOneErrorLine(rc, test::Slurp(scratch + "/e.txt"),
+                     scratch + "/out/summary.json: is a folder");
+  EXPECT_TRUE(fs::exists(scratch + "/out/summary.json/inside"));
+  EXPECT_FALSE(fs::exists(scratch + "/out/log.csv"));
+  fs::remove_all(scratch);
+}
+
+// A FIFO (no writer: reading it would wait) and a loop of symbolic links as the texture: exit 2
+// with one line at once, no wait.
+TEST(BadInputCatalogue, FifoAndLinkLoopTexturesAreRefused) {
+  const std::string scratch = test::ScratchDir("bad_texture_files");
+  ASSERT_EQ(mkfifo((scratch + "/fifo.png").c_str(), 0644), 0);
+  fs::create_symlink(scratch + "/loop_b.png", scratch + "/loop_a.png");
+  fs::create_symlink(scratch + "/loop_a.png", scratch + "/loop_b.png");
+  for (const char* name : {"fifo.png", "loop_a.png"}) {
+    const int rc = test::RunPmvs({"run", test::SourcePath("tests/bad_inputs/good.yaml"), "--out",
+                                  scratch + "/out", "--quiet", "--set",
+                                  "texture=" + scratch + "/" + name},
+                                 {}, scratch + "/o.txt", scratch + "/e.txt");
+    ExpectOneErrorLine(rc, test::Slurp(scratch + "/e.txt"), std::string("texture: file not found: ") +
+                                                                scratch + "/" + name);
+  }
   fs::remove_all(scratch);
 }
 

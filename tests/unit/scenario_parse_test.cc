@@ -93,9 +93,9 @@ TEST(ScenarioParseTest, ErrorsNameTheKeyPath) {
   EXPECT_CONTAINS(ErrorOf("servo:\n  gainn: 1\n"), "scenarios/x.yaml: servo.gainn: unknown key");
   EXPECT_CONTAINS(ErrorOf("colour: red\n"), ": colour: unknown key");
   EXPECT_CONTAINS(ErrorOf("camera:\n  width: abc\n"),
-                  "camera.width: must be an integer in [1, 16384], got abc");
+                  "camera.width: must be an integer in [64, 16384], got abc");
   EXPECT_CONTAINS(ErrorOf("camera:\n  width: 0\n"),
-                  "camera.width: must be an integer in [1, 16384], got 0");
+                  "camera.width: must be an integer in [64, 16384], got 0");
   EXPECT_CONTAINS(ErrorOf("camera:\n  height: 2.5\n"), "camera.height:");
   EXPECT_CONTAINS(ErrorOf("camera:\n  fovy_deg: 180\n"), "camera.fovy_deg:");
   EXPECT_CONTAINS(ErrorOf("camera:\n  msaa: 32\n"), "camera.msaa: must be an integer in [0, 16]");
@@ -279,6 +279,15 @@ TEST(ScenarioParseTest, DeprecatedMomentKeysReadIntoTheMomentsBlock) {
   EXPECT_EQ(d.alpha, AlphaMode::kFullTurn);
   EXPECT_DOUBLE_EQ(d.black_level, 0);
   EXPECT_FALSE(d.intensity_compensation);
+}
+
+// Texts a new user may meet: a UTF-8 byte order mark reads as the same scenario; 10^5 levels of
+// nested sequences are one InputError, not a crash.
+TEST(ScenarioParseTest, ByteOrderMarkAndDeepNesting) {
+  const Scenario bom = ParseScenario("\xEF\xBB\xBFservo:\n  gain: 0.7\n", "scenarios/x.yaml", {});
+  EXPECT_DOUBLE_EQ(bom.servo.gain, 0.7);
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']') + "\n";
+  EXPECT_FALSE(ErrorOf(deep).empty());
 }
 
 }  // namespace
