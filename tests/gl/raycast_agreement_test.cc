@@ -17,7 +17,7 @@ namespace pmvs {
 namespace {
 
 struct Agreement {
-  double correlation, mad, mad_gain;  // mad_gain: after the best gain g (min |g a - b|^2)
+  double correlation, mad, gain, mad_gain;  // mad_gain: after the best gain g (min |g a - b|^2)
 };
 
 Agreement Compare(const GrayImage& mujoco, const GrayImage& raycast) {
@@ -26,7 +26,7 @@ Agreement Compare(const GrayImage& mujoco, const GrayImage& raycast) {
   const double corr = ((a - a.mean()) * (b - b.mean())).sum() /
                       std::sqrt((a - a.mean()).square().sum() * (b - b.mean()).square().sum());
   const double g = (a * b).sum() / (a * a).sum();
-  return {corr, (a - b).abs().mean(), (g * a - b).abs().mean()};
+  return {corr, (a - b).abs().mean(), g, (g * a - b).abs().mean()};
 }
 
 struct View {
@@ -59,15 +59,17 @@ TEST(RaycastAgreement, TheRaycastPlantRendersWhatMujocoRendersAtFivePoses) {
     }
     const Agreement fast = Compare(image[0], image[1]), ref = Compare(image[0], image[2]);
     std::printf("[raycast] %-8s vs MuJoCo: correlation %.4f (reference warp %.4f), mean |diff| "
-                "%.2f gray, %.2f after the gain (reference %.2f)\n",
-                view.name, fast.correlation, ref.correlation, fast.mad, fast.mad_gain,
+                "%.2f gray, %.2f after the gain %.4f (reference %.2f)\n",
+                view.name, fast.correlation, ref.correlation, fast.mad, fast.mad_gain, fast.gain,
                 ref.mad_gain);
     EXPECT_GT(image[0].sum(), 0) << view.name;
-    EXPECT_GT(fast.correlation, 0.97) << view.name;
-    EXPECT_LT(fast.mad_gain, 6.0) << view.name;
-    // The mipmaps never make it worse, and they are what brings the far view to MuJoCo's.
-    EXPECT_GE(fast.correlation, ref.correlation - 1e-3) << view.name;
-    if (std::string(view.name) == "far") EXPECT_GT(fast.correlation, ref.correlation) << view.name;
+    EXPECT_GT(fast.correlation, 0.998) << view.name;
+    EXPECT_LT(fast.mad_gain, 1.0) << view.name;
+    // MuJoCo's directional lights shade the flat target by one gain, whatever the view.
+    EXPECT_NEAR(fast.gain, 0.888, 0.01) << view.name;
+    // The mipmaps bring every view closer to MuJoCo's than the reference warp (level 0 alone).
+    EXPECT_GE(fast.correlation, ref.correlation) << view.name;
+    EXPECT_LE(fast.mad_gain, ref.mad_gain) << view.name;
   }
 }
 

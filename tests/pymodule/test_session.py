@@ -25,7 +25,8 @@ def follow_the_law(out, sets):
                 return s.summary, info, steps
 
 
-@pytest.mark.parametrize("extra", [[], ["servo.law=luminance", "servo.luminance.gain=30"]])
+@pytest.mark.parametrize("extra", [[], ["servo.law=luminance", "servo.luminance.gain=30"],
+                                   ["robot.model=raycast"]])
 def test_session_with_the_laws_twist_is_pmvs_run_cell_for_cell(tmp_path, extra):
     sets = SMALL + extra
     summary, info, steps = follow_the_law(tmp_path / "session", sets)
