@@ -1,6 +1,7 @@
 // The ray-cast plant's render at 640x480 (docs/benchmarks.md, "The ray-cast renderer"): the fast
-// plane raster (core/plane_raster.h, 2 x 2 supersampling, mipmaps) on one thread for each
-// instruction set and on two threads, the double-precision reference warp it replaced
+// plane raster (core/plane_raster.h, mipmaps) with 2 x 2 sub-samples on one thread for each
+// instruction set and on two threads, and with one sample per pixel (the plant's default, as
+// MuJoCo samples), the double-precision reference warp (2 x 2)
 // (core/plane_warp.h, 2 x 2), and ViSP 3.5's vpImageSimulator (bilinear, one sample per pixel)
 // on the same texture from the same pose: the paper's desired view, Z* = 0.8 m, turned 10 deg.
 // The MuJoCo + OSMesa render of the same view is render_bench's BM_PipelineGray.
@@ -63,13 +64,15 @@ void BM_PlaneRaster(benchmark::State& state) {
   o.height = kHeight;
   o.simd = paths[path_index];
   o.threads = static_cast<int>(state.range(1));
+  o.supersample = static_cast<int>(state.range(2));
   GrayImage image;
   for (auto _ : state) {
     raster.Render(s.c_T_o, s.k, o, &image);
     benchmark::DoNotOptimize(image.data());
   }
+  const std::string n = std::to_string(o.supersample);
   state.SetLabel(std::string(SimdPathName(*o.simd)) + ", " + std::to_string(o.threads) +
-                 " thread(s), 2 x 2 supersampling, mipmaps");
+                 " thread(s), " + n + " x " + n + " sub-samples, mipmaps");
 }
 
 void BM_PlaneRasterWithDepth(benchmark::State& state) {
@@ -84,7 +87,8 @@ void BM_PlaneRasterWithDepth(benchmark::State& state) {
     raster.Render(s.c_T_o, s.k, o, &image, &depth);
     benchmark::DoNotOptimize(depth.data());
   }
-  state.SetLabel(std::string(SimdPathName(ActiveSimdPath())) + ", 1 thread, image and depth");
+  state.SetLabel(std::string(SimdPathName(ActiveSimdPath())) +
+                 ", 1 thread, 2 x 2 sub-samples, image and depth");
 }
 
 void BM_ReferenceWarp(benchmark::State& state) {
@@ -101,8 +105,9 @@ void BM_ReferenceWarp(benchmark::State& state) {
 }
 
 BENCHMARK(BM_PlaneRaster)
-    ->ArgsProduct({{0, 1, 2}, {1}})
-    ->Args({2, 2})
+    ->ArgsProduct({{0, 1, 2}, {1}, {2}})
+    ->Args({2, 2, 2})
+    ->Args({2, 1, 1})
     ->Unit(benchmark::kMillisecond)
     ->Repetitions(5)
     ->ReportAggregatesOnly();

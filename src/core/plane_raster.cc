@@ -158,6 +158,7 @@ void PlaneRaster::RenderRows(const Eigen::Isometry3d& c_T_o, const Intrinsics& k
   r.background = 256.0f * background_;
   r.scale = 1.0f / static_cast<float>(256 * n * n);
   for (int v = v0; v < v1; ++v) {
+    int lo = max_level, hi = 0;  // the levels this row's blocks sample
     for (int b = 0; b < nblocks; ++b) {
       const double uc = 0.5 * (b * kBlock + std::min(width, (b + 1) * kBlock) - 1);
       const double lambda = max_level > 0 ? LevelOfDetail(H, uc, v, n) : 0;
@@ -170,6 +171,8 @@ void PlaneRaster::RenderRows(const Eigen::Isometry3d& c_T_o, const Intrinsics& k
       }
       block_level[b] = static_cast<std::int8_t>(level);
       block_frac[b] = static_cast<float>(frac);
+      lo = std::min(lo, level);
+      hi = std::max(hi, block_frac[b] != 0.0f ? level + 1 : level);
     }
     r.acc = image->data() + static_cast<std::size_t>(v) * width;
     for (int i = 0; i < n; ++i) {
@@ -178,7 +181,7 @@ void PlaneRaster::RenderRows(const Eigen::Isometry3d& c_T_o, const Intrinsics& k
       const double cw = H.hw.x() + H.hw.z() * vs, cu = H.hu.x() + H.hu.z() * vs,
                    cv = H.hv.x() + H.hv.z() * vs;
       r.cw = static_cast<float>(cw);
-      for (int l = 0; l <= max_level; ++l) {
+      for (int l = lo; l <= hi; ++l) {
         const PairLevel& L = levels_[l];
         level_rows[l].cu = static_cast<float>(cu * L.scale_x + L.offset_x * cw);
         level_rows[l].hu = static_cast<float>(H.hu.y() * L.scale_x + L.offset_x * H.hw.y());

@@ -73,7 +73,8 @@ struct ScratchFolder {
 // laws run on the reference renderer (camera.raster: reference, core/plane_warp.h), so that a
 // law's entry moves with the law alone; the fast renderer has its own entry (robot:raycast).
 const std::vector<std::string> kRaycastRun = {
-    "robot.model=raycast",       "camera.raster=reference",   "texture=textures/natural.png",
+    "robot.model=raycast",       "camera.raster=reference",   "camera.supersample=2",
+    "texture=textures/natural.png",
     "camera.width=160",          "camera.height=120",
     "servo.moments.alpha=full_turn",     "servo.luminance.gain=30",
     "servo.max_iterations=150",  "initial.translation_m=[0.03,-0.02,0.05]",

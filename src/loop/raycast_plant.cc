@@ -11,8 +11,6 @@
 namespace pmvs {
 namespace {
 
-constexpr int kSupersample = 2;
-
 class RaycastPlant : public ServoPlant {
  public:
   explicit RaycastPlant(const Scenario& s)
@@ -29,10 +27,10 @@ class RaycastPlant : public ServoPlant {
     k_.cy = 0.5 * (s.camera.height - 1);
     opt_.width = s.camera.width;
     opt_.height = s.camera.height;
-    opt_.supersample = kSupersample;
+    opt_.supersample = s.camera.supersample;
     raster_opt_.width = s.camera.width;
     raster_opt_.height = s.camera.height;
-    raster_opt_.supersample = kSupersample;
+    raster_opt_.supersample = s.camera.supersample;
     raster_opt_.threads = s.camera.threads;
   }
 
@@ -90,10 +88,12 @@ class RaycastPlant : public ServoPlant {
     e.ApplyWorld(nullptr, nullptr, time_);
   }
   std::string RendererDescription() const override {
-    if (reference_) return "ray-cast plane (core/plane_warp, 2 x 2 supersampling; no GL)";
+    const std::string n = std::to_string(raster_opt_.supersample);
+    if (reference_) return "ray-cast plane (core/plane_warp, " + n + " x " + n + " sub-samples; no GL)";
     return "ray-cast plane (core/plane_raster, " + std::string(SimdPathName(ActiveSimdPath())) +
-           ", 2 x 2 supersampling, trilinear mipmaps, " + std::to_string(raster_opt_.threads) +
-           (raster_opt_.threads == 1 ? " thread" : " threads") + "; no GL)";
+           ", " + n + " x " + n + " sub-samples, trilinear mipmaps, " +
+           std::to_string(raster_opt_.threads) + (raster_opt_.threads == 1 ? " thread" : " threads") +
+           "; no GL)";
   }
 
  private:

@@ -33,6 +33,9 @@ struct CameraConfig {
   // (double precision, the math tests' image truth, no mipmaps; the law fingerprints run on it).
   enum class Raster { kSimd, kReference };
   Raster raster = Raster::kSimd;
+  // The ray-cast renderer's sub-samples per pixel side: 1 samples the texture once per pixel at its
+  // level of detail, as MuJoCo does without MSAA; n averages n x n sub-samples.
+  int supersample = 1;
   int threads = 1;  // the ray-cast renderer's threads (one per campaign worker by default)
 };
 

@@ -33,6 +33,7 @@ void Fields(FieldVisitor& v, CameraConfig& c) {
   v.OneOf("gl", c.gl, {"", "osmesa", "egl"});
   v.Enum("raster", c.raster,
          {{"simd", CameraConfig::Raster::kSimd}, {"reference", CameraConfig::Raster::kReference}});
+  v.Int("supersample", c.supersample, 1, 8);
   v.Int("threads", c.threads, 1, 256);
 }
 

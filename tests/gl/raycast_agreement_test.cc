@@ -1,9 +1,10 @@
 // The ray-cast plant's images against MuJoCo's render of the same view (docs/robot_models.md, "The
 // ray-cast renderer"): five poses from near to far and grazing, at the campaigns' 320x240. MuJoCo
-// lights and shades the texture and the ray-cast plant shows it as it is, so the gray levels are
-// compared after the one gain that best maps one onto the other (least squares), and raw through
-// the correlation. The mipmapped raster sees the far and grazing planes as MuJoCo's trilinear
-// sampling does; the reference warp (camera.raster: reference, level 0 alone) aliases there.
+// lights the texture (one gain on the flat target) and the ray-cast plant shows it as it is, so the
+// gray levels are compared after the one gain that best maps one onto the other (least squares),
+// and raw through the correlation. The ray-cast plant samples the texture as MuJoCo does (one
+// trilinear sample per pixel at GL's level of detail); the reference warp (camera.raster:
+// reference, bilinear on level 0 alone) aliases where the plane is minified.
 #include <cmath>
 #include <cstdio>
 
@@ -58,13 +59,13 @@ TEST(RaycastAgreement, TheRaycastPlantRendersWhatMujocoRendersAtFivePoses) {
       image[i] = p->RenderGray();
     }
     const Agreement fast = Compare(image[0], image[1]), ref = Compare(image[0], image[2]);
-    std::printf("[raycast] %-8s vs MuJoCo: correlation %.4f (reference warp %.4f), mean |diff| "
+    std::printf("[raycast] %-8s vs MuJoCo: correlation %.6f (reference warp %.6f), mean |diff| "
                 "%.2f gray, %.2f after the gain %.4f (reference %.2f)\n",
                 view.name, fast.correlation, ref.correlation, fast.mad, fast.mad_gain, fast.gain,
                 ref.mad_gain);
     EXPECT_GT(image[0].sum(), 0) << view.name;
-    EXPECT_GT(fast.correlation, 0.998) << view.name;
-    EXPECT_LT(fast.mad_gain, 1.0) << view.name;
+    EXPECT_GT(fast.correlation, 0.9999) << view.name;
+    EXPECT_LT(fast.mad_gain, 0.3) << view.name;
     // MuJoCo's directional lights shade the flat target by one gain, whatever the view.
     EXPECT_NEAR(fast.gain, 0.888, 0.01) << view.name;
     // The mipmaps bring every view closer to MuJoCo's than the reference warp (level 0 alone).
