@@ -10,6 +10,7 @@
 #include "control/servo_law.h"
 #include "core/error.h"
 #include "loop/servo_run.h"
+#include "py_args.h"
 #include "py_common.h"
 #include "robot/mujoco_handlers.h"
 
@@ -79,17 +80,24 @@ py::object ReadResults(const std::string& path) {
   return cols;
 }
 
-PyCampaignResult Campaign(const py::object& path, const py::object& out, int jobs,
-                          const std::vector<std::string>& sets, bool progress, bool resume,
-                          bool plot) {
-  const ScopedMujocoHandlers mujoco_handlers;  // a run made here is one crashed run, not the end
-  const py::object fspath = py::module_::import("os").attr("fspath");
-  const campaign::CampaignConfig c = campaign::LoadCampaign(fspath(path).cast<std::string>(), sets);
+PyCampaignResult Campaign(const py::object& path_arg, const py::object& out_arg,
+                          const py::object& jobs_arg, const py::object& set,
+                          const py::object& progress_arg, const py::object& resume,
+                          const py::object& plot) {
+  const std::optional<std::string> path = PathArg(path_arg, "path");
+  const std::optional<std::string> out = PathArg(out_arg, "out");
+  if (!path) throw py::type_error("path: must be a campaign file (str or os.PathLike), got None");
+  if (!out) throw py::type_error("out: must be a folder (str or os.PathLike), got None");
+  const int jobs = static_cast<int>(IntArg(jobs_arg, "jobs", 1, 4096));
+  const std::vector<std::string> sets = SetsArg(set, "set");
+  const bool progress = BoolArg(progress_arg, "progress");
   campaign::CampaignOptions opt;
-  opt.out_dir = fspath(out).cast<std::string>();
+  opt.resume = BoolArg(resume, "resume");
+  opt.plot = BoolArg(plot, "plot");
+  const ScopedMujocoHandlers mujoco_handlers;  // a run made here is one crashed run, not the end
+  const campaign::CampaignConfig c = campaign::LoadCampaign(*path, sets);
+  opt.out_dir = *out;
   opt.jobs = jobs;
-  opt.resume = resume;
-  opt.plot = plot;
   if (progress) opt.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
   const std::string law = PythonLawOf(c);
   if (!law.empty()) {
@@ -136,7 +144,7 @@ void BindCampaign(py::module_& m) {
       .def_readonly("warnings", &PyCampaignResult::warnings)
       .def_readonly("exit_code", &PyCampaignResult::exit_code, "pmvs campaign's: 0 or 1");
   m.def("campaign", &Campaign, py::arg("path"), py::arg("out"), py::arg("jobs") = 1,
-        py::arg("set") = std::vector<std::string>(), py::arg("progress") = false,
+        py::arg("set") = py::list(), py::arg("progress") = false,
         py::arg("resume") = false, py::arg("plot") = true,
         "A campaign, as `pmvs campaign PATH --out OUT --jobs JOBS --set ...`; with a Python law "
         "its runs go one at a time in this process (jobs must be 1).");

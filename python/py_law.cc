@@ -10,6 +10,7 @@
 
 #include "control/servo_law.h"
 #include "core/error.h"
+#include "py_args.h"
 #include "py_common.h"
 #include "schema/json_fields.h"
 
@@ -156,7 +157,8 @@ std::set<std::string>& RegisteredFromPython() {
   return names;
 }
 
-void RegisterLaw(const std::string& name, const py::object& cls) {
+void RegisterLaw(const py::object& name_arg, const py::object& cls) {
+  const std::string name = StrArg(name_arg, "name");
   const py::object base = py::module_::import("pmvs").attr("ServoLaw");
   if (!py::isinstance<py::type>(cls) || !PyObject_IsSubclass(cls.ptr(), base.ptr())) {
     throw InputError("register_law: " + name + ": the law must be a subclass of pmvs.ServoLaw, got " +
@@ -205,12 +207,20 @@ void BindLaws(py::module_& m) {
       .def_readonly("t", &Frame::t)
       .def_readonly("true_plane", &Frame::true_plane, "(A, B, C) from the simulator");
   py::class_<Command>(m, "Command", "What a Python law's step() returns.")
-      .def(py::init([](const Eigen::VectorXd& v, const Eigen::VectorXd& error,
-                       const std::optional<Eigen::VectorXd>& s,
-                       const std::optional<Eigen::VectorXd>& s_star, double m00, double condition,
-                       bool error_jump) {
-             return Command{v, error, s.value_or(Eigen::VectorXd()),
-                            s_star.value_or(Eigen::VectorXd()), m00, condition, error_jump};
+      .def(py::init([](const py::object& v, const py::object& error, const py::object& s,
+                       const py::object& s_star, const py::object& m00,
+                       const py::object& condition, const py::object& error_jump) {
+             const auto numbers = [](const py::object& x, const char* what) {
+               return x.is_none() ? Eigen::VectorXd()
+                                  : NumbersArg(x, what, -1, "a sequence of numbers or None");
+             };
+             const auto number = [](const py::object& x, const char* what) {
+               return NumbersArg(py::make_tuple(x), what, 1, "a number")(0);
+             };
+             return Command{NumbersArg(v, "v", -1, "a camera twist (vx vy vz wx wy wz)"),
+                            NumbersArg(error, "error", -1, "a sequence of numbers"),
+                            numbers(s, "s"), numbers(s_star, "s_star"), number(m00, "m00"),
+                            number(condition, "condition"), BoolArg(error_jump, "error_jump")};
            }),
            py::arg("v"), py::arg("error"), py::arg("s") = py::none(),
            py::arg("s_star") = py::none(), py::arg("m00") = 0.0, py::arg("condition") = 0.0,
@@ -222,7 +232,9 @@ void BindLaws(py::module_& m) {
       .def_readonly("error_jump", &Command::error_jump);
   m.def("register_law", &RegisterLaw, py::arg("name"), py::arg("law"),
         "Makes servo.law: NAME run the pmvs.ServoLaw subclass LAW (one instance per run).");
-  m.def("unregister_law", &UnregisterRuntimeLaw, py::arg("name"));
+  m.def("unregister_law",
+        [](const py::object& name) { return UnregisterRuntimeLaw(StrArg(name, "name")); },
+        py::arg("name"), "Removes a law that register_law added.");
   py::module_::import("atexit").attr("register")(py::cpp_function(&UnregisterAll));
   m.def("laws", &ServoLawNames, "Every law's name: the built-in ones, then the registered ones.");
 }

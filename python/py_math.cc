@@ -1,11 +1,13 @@
 // pmvs.Intrinsics, pmvs.moments, pmvs.features, pmvs.luminance: the math core on numpy images,
 // with the conventions of `pmvs moments` (README, "pmvs moments"; docs/python.md).
 #include <algorithm>
+#include <climits>
 
 #include "core/error.h"
 #include "features/feature.h"
 #include "features/luminance.h"
 #include "moments/moments.h"
+#include "py_args.h"
 #include "py_common.h"
 
 namespace pmvs::python {
@@ -24,9 +26,10 @@ double Area(const Moments& m, const std::string& what) {
   return m(0, 0);
 }
 
-py::dict MomentsDict(const py::object& array, const py::object& k_arg, int order,
+py::dict MomentsDict(const py::object& array, const py::object& k_arg, const py::object& order_arg,
                      const py::object& fx, const py::object& fy, const py::object& cx,
                      const py::object& cy) {
+  const int order = static_cast<int>(IntArg(order_arg, "order", 0, 64));
   const Intrinsics k = IntrinsicsArg(k_arg, fx, fy, cx, cy, "pmvs.moments");
   ValidateIntrinsics(k);
   const ImageArg image = ToImage(array, "image");
@@ -44,7 +47,8 @@ py::tuple Features(const py::object& array, const py::object& k_arg, const py::o
                    const py::object& cy) {
   const Intrinsics k = IntrinsicsArg(k_arg, fx, fy, cx, cy, "pmvs.features");
   ValidateIntrinsics(k);
-  const int order = order_arg.is_none() ? kFeatureMomentOrder : order_arg.cast<int>();
+  const int order =
+      order_arg.is_none() ? kFeatureMomentOrder : static_cast<int>(IntArg(order_arg, "order", INT_MIN, INT_MAX));
   if (order < kFeatureMomentOrder || order > 12) {
     throw InputError("order: must be in " + std::to_string(kFeatureMomentOrder) +
                      "..12 (the features need moments of order 4), got " + std::to_string(order));
@@ -83,8 +87,9 @@ py::tuple Features(const py::object& array, const py::object& k_arg, const py::o
 }
 
 py::tuple Luminance(const py::object& array, const py::object& k_arg, const py::object& plane_arg,
-                    int border, const py::object& fx, const py::object& fy, const py::object& cx,
-                    const py::object& cy) {
+                    const py::object& border_arg, const py::object& fx, const py::object& fy,
+                    const py::object& cx, const py::object& cy) {
+  const int border = static_cast<int>(IntArg(border_arg, "border", 0, INT_MAX));
   const Intrinsics k = IntrinsicsArg(k_arg, fx, fy, cx, cy, "pmvs.luminance");
   ValidateIntrinsics(k);
   const Plane plane = ToPlane(plane_arg, "plane");

@@ -5,6 +5,7 @@
 #include "loop/interrupt.h"
 #include "loop/servo_run.h"
 #include "loop/servo_plant.h"
+#include "py_args.h"
 #include "py_common.h"
 #include "robot/mujoco_handlers.h"
 #include "scenario/scenario_poses.h"
@@ -21,8 +22,10 @@ struct PyRunResult {
   }
 };
 
-py::array_t<std::uint8_t> Render(const py::object& scenario, bool initial,
-                                  const std::vector<std::string>& sets) {
+py::array_t<std::uint8_t> Render(const py::object& scenario, const py::object& initial_arg,
+                                  const py::object& set) {
+  const bool initial = BoolArg(initial_arg, "initial");
+  const std::vector<std::string> sets = SetsArg(set, "set");
   const ScopedMujocoHandlers mujoco_handlers;  // a MuJoCo error raises RuntimeError (module.cc)
   const Scenario sc = LoadScenarioArg(scenario, sets);
   RgbImage rgb;
@@ -59,14 +62,15 @@ py::dict LogArrays(const std::vector<CsvLog::TableColumn>& table) {
 
 namespace {
 
-PyRunResult Run(const py::object& scenario, const py::object& out,
-                const std::vector<std::string>& sets, bool frames, bool progress) {
+PyRunResult Run(const py::object& scenario, const py::object& out, const py::object& set,
+                const py::object& frames, const py::object& progress) {
+  const std::vector<std::string> sets = SetsArg(set, "set");
+  RunOptions opt;
+  opt.out_dir = PathArg(out, "out").value_or("");
+  opt.progress = BoolArg(progress, "progress");
+  opt.write_frames = BoolArg(frames, "frames");
   const ScopedMujocoHandlers mujoco_handlers;  // a MuJoCo error raises RuntimeError (module.cc)
   const Scenario sc = LoadScenarioArg(scenario, sets);
-  RunOptions opt;
-  if (!out.is_none()) opt.out_dir = py::module_::import("os").attr("fspath")(out).cast<std::string>();
-  opt.progress = progress;
-  opt.write_frames = frames;
   opt.keep_log = true;
   RunResult r;
   {
@@ -88,12 +92,11 @@ void BindRun(py::module_& m) {
       .def_readonly("out", &PyRunResult::out, "the run folder")
       .def("__repr__", &PyRunResult::repr);
   m.def("render", &Render, py::arg("scenario") = py::none(), py::arg("initial") = false,
-        py::arg("set") = std::vector<std::string>(),
+        py::arg("set") = py::list(),
         "The camera image of a scenario (path, dict or None for the built-in one), H x W x 3 "
         "uint8: the desired view, or the initial one; as `pmvs render`.");
   m.def("run", &Run, py::arg("scenario") = py::none(), py::arg("out") = py::none(),
-        py::arg("set") = std::vector<std::string>(), py::arg("frames") = false,
-        py::arg("progress") = false,
+        py::arg("set") = py::list(), py::arg("frames") = false, py::arg("progress") = false,
         "One servo run in this process, through the loop of `pmvs run`; out defaults to the "
         "scenario's output.dir. A run's own status is in .summary['status'], not an exception.");
 }

@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "loop/servo_session.h"
+#include "py_args.h"
 #include "py_common.h"
 #include "robot/mujoco_handlers.h"
 
@@ -27,14 +28,11 @@ py::array_t<std::uint8_t> RgbArray(const RgbImage& rgb) {
 
 class Session {
  public:
-  Session(const py::object& scenario, const std::vector<std::string>& sets, const py::object& out,
-          bool frames)
-      : scenario_(LoadScenarioArg(scenario, sets)) {
-    if (!out.is_none()) {
-      out_ = py::module_::import("os").attr("fspath")(out).cast<std::string>();
-    }
-    frames_ = frames;
-  }
+  Session(const py::object& scenario, const py::object& set, const py::object& out,
+          const py::object& frames)
+      : scenario_(LoadScenarioArg(scenario, SetsArg(set, "set"))),
+        out_(PathArg(out, "out").value_or("")),
+        frames_(BoolArg(frames, "frames")) {}
   // A run that cannot be written out at the end (a full disk) must not end the interpreter:
   // close() raises it; the destructor, which must not throw, drops it.
   ~Session() {
@@ -48,7 +46,7 @@ class Session {
     const ScopedMujocoHandlers mujoco_handlers;
     Close();
     Scenario sc = scenario_;
-    if (!seed.is_none()) sc.perturbations.sensor.seed = seed.cast<std::uint64_t>();
+    if (!seed.is_none()) sc.perturbations.sensor.seed = IntArg(seed, "seed", 0, INT64_MAX);
     RunOptions opt;
     opt.progress = false;
     opt.write_frames = frames_;
@@ -70,13 +68,11 @@ class Session {
     return py::make_tuple(Observation(), Info());
   }
 
-  py::tuple Step(const Eigen::VectorXd& v) {
+  py::tuple Step(const py::object& v_arg) {
+    const Eigen::VectorXd v =
+        NumbersArg(v_arg, "v", 6, "a camera twist of 6 numbers (vx vy vz wx wy wz)");
     if (!s_) throw std::runtime_error("pmvs.Session.step: call reset() first");
     if (s_->done()) throw std::runtime_error("pmvs.Session.step: the run has ended; call reset()");
-    if (v.size() != 6) {
-      throw InputError("pmvs.Session.step: v must be a camera twist of 6 numbers (vx vy vz wx wy "
-                       "wz), got " + std::to_string(v.size()));
-    }
     const ScopedMujocoHandlers mujoco_handlers;
     {
       py::gil_scoped_release nogil;
@@ -151,8 +147,9 @@ class Session {
   }
 
   Scenario scenario_;
-  std::string out_, scratch_;
+  std::string out_;
   bool frames_ = false;
+  std::string scratch_;
   std::unique_ptr<ServoSession> s_;
 };
 
@@ -162,8 +159,8 @@ void BindSession(py::module_& m) {
   py::class_<Session>(m, "Session",
                       "One servo run a frame at a time, with Gymnasium's Env conventions "
                       "(docs/python.md, \"Sessions\")")
-      .def(py::init<const py::object&, const std::vector<std::string>&, const py::object&, bool>(),
-           py::arg("scenario") = py::none(), py::arg("set") = std::vector<std::string>(),
+      .def(py::init<const py::object&, const py::object&, const py::object&, const py::object&>(),
+           py::arg("scenario") = py::none(), py::arg("set") = py::list(),
            py::arg("out") = py::none(), py::arg("frames") = false)
       .def("reset", &Session::Reset, py::arg("seed") = py::none(), py::arg("options") = py::none(),
            "(obs, info): teach, go to the initial pose, observe frame 0. seed, when given, seeds "

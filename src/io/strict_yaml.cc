@@ -75,8 +75,11 @@ void Fail(const Context& ctx, const std::string& path, const YAML::Node& node,
   std::string out = origin ? "--set " + *origin : ctx.source;
   if (!path.empty()) out += ": " + path;
   out += ": " + message;
-  // Line numbers of values that came from --set would point into the argument, not the file.
-  if (!origin && node.IsDefined() && !node.Mark().is_null()) {
+  // Line numbers of values that came from --set would point into the argument, not the file; a
+  // source in angle brackets ("<dict>": a Python dict, docs/python.md) is no file the user has,
+  // so its errors name the key path only.
+  const bool file = ctx.source.empty() || ctx.source.front() != '<';
+  if (!origin && file && node.IsDefined() && !node.Mark().is_null()) {
     out += " (line " + std::to_string(node.Mark().line + 1) + ")";
   }
   throw InputError(out);

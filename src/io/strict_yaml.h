@@ -1,6 +1,7 @@
 // Strict, typed reading of a YAML tree, for scenarios and campaigns alike. Every error is an
 // InputError of one line, "<source>: <key.path>: <what was expected>, got <what was there>
-// (line N)", where the source is the file, or the --set argument that put the value there.
+// (line N)", where the source is the file, or the --set argument that put the value there (no
+// line for a --set value, nor for a source in angle brackets such as "<dict>", which is no file).
 #pragma once
 #include <yaml-cpp/yaml.h>
 

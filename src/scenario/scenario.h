@@ -94,8 +94,9 @@ inline PerturbationContext PerturbationContextOf(const Scenario& s) {
   return {s.camera.rate_hz, s.robot.model};
 }
 
-// Parses a scenario file; `sets` are "key.path=value" overrides applied before validation.
-// Throws InputError with a one-line message naming the file and the key path.
+// Parses a scenario file; `sets` are "key.path=value" overrides applied before validation. A
+// relative path that is not in the working folder is looked up in the share folder
+// (io/share_dir.h), as the scenario's own files are. Throws InputError with a one-line message naming the file and the key path.
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& sets = {});
 // The built-in scenario (identical to scenarios/paper_sim_6dof.yaml).
 Scenario LoadDefaultScenario(const std::vector<std::string>& sets = {});

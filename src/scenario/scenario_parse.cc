@@ -110,8 +110,25 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source_n
                                         });
 }
 
+// A scenario path as given (relative to the working folder), else, when relative, in pmvs's share
+// folder, as a scenario's own files are found (ResolveFile above): `scenarios/paper_sim_6dof.yaml`
+// names the shipped scenario from any folder. The share folder's copy is named by its full path.
+namespace {
+std::string ResolveScenarioPath(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_regular_file(path, ec) || fs::path(path).is_absolute() || ShareDir().empty()) {
+    return path;
+  }
+  const fs::path shared = fs::path(ShareDir()) / path;
+  if (fs::is_regular_file(shared, ec)) return shared.lexically_normal().string();
+  throw InputError(path + ": scenario file not found (looked in the working folder and in " +
+                   ShareDir() + ")");
+}
+}  // namespace
+
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& sets) {
-  return ParseScenario(strict_yaml::ReadYamlFile(path, "scenario"), path, sets);
+  const std::string file = ResolveScenarioPath(path);
+  return ParseScenario(strict_yaml::ReadYamlFile(file, "scenario"), file, sets);
 }
 
 }  // namespace pmvs

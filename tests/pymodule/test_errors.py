@@ -50,7 +50,7 @@ def test_bad_scenarios_as_the_cli(pmvs, tmp_path, case):
 
 
 def test_a_dict_scenario_is_checked_like_a_file(pmvs, tmp_path):
-    with pytest.raises(ValueError, match=r"^<dict>: servo\.gain: must be a positive finite number, got -1 \(line \d+\)$"):
+    with pytest.raises(ValueError, match=r"^<dict>: servo\.gain: must be a positive finite number, got -1$"):
         pmvs.run({"servo": {"gain": -1}}, out=tmp_path)
     with pytest.raises(ValueError, match=r"^<dict>: camera\.bogus: unknown key"):
         pmvs.render({"camera": {"bogus": 1}})
