@@ -1,24 +1,25 @@
 // pmvs.Session: one servo run a frame at a time (loop/servo_session.h), with Gymnasium's Env
 // conventions and no dependency on gymnasium (docs/python.md, "Sessions"):
-//   obs, info = s.reset(seed=None)
+//   obs, info = s.reset(seed=None, options=None)
 //   obs, reward, terminated, truncated, info = s.step(v)
 // obs: the law's input image, the controller's intrinsics and the active law's s, error (s - s*,
 // wrapped as the law wraps it) and L; info: the true pose error, the law's own twist, and once the
-// run has ended its status and stop rule. reward is minus the feature error norm.
-#include <cstdlib>
-#include <filesystem>
+// run has ended its status and stop rule. reward is minus the feature error norm. The second and
+// later resets keep the world (ServoSession::Reset); options and the initial-pose sampler are
+// python/py_reset_options.h's. Nothing is written unless out= is given.
 #include <memory>
+#include <optional>
 
+#include "campaign/pose_sampler.h"
 #include "core/error.h"
 #include "loop/servo_session.h"
 #include "py_args.h"
 #include "py_common.h"
+#include "py_reset_options.h"
 #include "robot/mujoco_handlers.h"
 
 namespace pmvs::python {
 namespace {
-
-namespace fs = std::filesystem;
 
 py::array_t<std::uint8_t> RgbArray(const RgbImage& rgb) {
   py::array_t<std::uint8_t> a({rgb.height, rgb.width, 3});
@@ -26,13 +27,31 @@ py::array_t<std::uint8_t> RgbArray(const RgbImage& rgb) {
   return a;
 }
 
+// What a run of a session uses beyond its scenario: nothing written unless out= asks for it.
+RunOptions SessionOptions(const std::string& out, bool frames) {
+  RunOptions opt;
+  opt.progress = false;
+  opt.write_frames = frames;
+  opt.handle_signals = false;  // Ctrl-C stays Python's KeyboardInterrupt, between steps
+  opt.keep_log = true;         // Session.log
+  opt.write_files = !out.empty();
+  opt.out_dir = out;
+  return opt;
+}
+
 class Session {
  public:
   Session(const py::object& scenario, const py::object& set, const py::object& out,
-          const py::object& frames)
-      : scenario_(LoadScenarioArg(scenario, SetsArg(set, "set"))),
+          const py::object& frames, const py::object& initial_sampler)
+      : scenario_arg_(scenario),
+        sets_(SetsArg(set, "set")),
+        scenario_(LoadScenarioArg(scenario, sets_)),
         out_(PathArg(out, "out").value_or("")),
-        frames_(BoolArg(frames, "frames")) {}
+        frames_(BoolArg(frames, "frames")) {
+    if (auto c = SamplerArg(initial_sampler, "initial_sampler")) {
+      sampler_.emplace(*c);
+    }
+  }
   // A run that cannot be written out at the end (a full disk) must not end the interpreter:
   // close() raises it; the destructor, which must not throw, drops it.
   ~Session() {
@@ -42,30 +61,45 @@ class Session {
     }
   }
 
-  py::tuple Reset(const py::object& seed, const py::object& options) {
-    const ScopedMujocoHandlers mujoco_handlers;
-    Close();
+  py::tuple Reset(const py::object& seed_arg, const py::object& options) {
+    std::optional<std::uint64_t> seed;
+    if (!seed_arg.is_none()) seed = IntArg(seed_arg, "seed", 0, INT64_MAX);
+    const ResetOptions o = ResetOptionsArg(options);
     Scenario sc = scenario_;
-    if (!seed.is_none()) sc.perturbations.sensor.seed = IntArg(seed, "seed", 0, INT64_MAX);
-    RunOptions opt;
-    opt.progress = false;
-    opt.write_frames = frames_;
-    opt.handle_signals = false;  // Ctrl-C stays Python's KeyboardInterrupt, between steps
-    if (out_.empty()) {
-      // Nothing asked for: the run's files go to a folder of its own under $TMPDIR, removed
-      // when the run is closed.
-      const char* tmp = std::getenv("TMPDIR");
-      std::string dir = (tmp && *tmp ? std::string(tmp) : std::string("/tmp")) + "/pmvs_session_XXXXXX";
-      if (!mkdtemp(dir.data())) throw SetupError("pmvs.Session: cannot make a folder under $TMPDIR");
-      scratch_ = opt.out_dir = dir;
-    } else {
-      opt.out_dir = out_;
+    if (!o.sets.empty()) {
+      std::vector<std::string> sets = sets_;
+      sets.insert(sets.end(), o.sets.begin(), o.sets.end());
+      sc = LoadScenarioArg(scenario_arg_, sets);
     }
+    if (seed) sc.perturbations.sensor.seed = *seed;
+    if (sampler_) {
+      if (seed) sampler_->Seed(*seed);
+      const campaign::PoseSample& p = sampler_->Next();
+      sc.initial.translation_m = p.dT;
+      sc.initial.rotation_deg = p.dR;
+    }
+    if (o.translation_m) sc.initial.translation_m = *o.translation_m;
+    if (o.rotation_deg) sc.initial.rotation_deg = *o.rotation_deg;
+    initial_ = sc.initial;
+    const RunOptions opt = SessionOptions(out_, frames_);
+    const ScopedMujocoHandlers mujoco_handlers;
+    ended_summary_ = py::none();
+    ended_log_ = py::none();
     {
       py::gil_scoped_release nogil;
-      s_ = std::make_unique<ServoSession>(sc, opt);
+      try {
+        // The same world from the second reset on (ServoSession::Reset).
+        if (s_) s_->Reset(sc, opt);
+        else s_ = std::make_unique<ServoSession>(sc, opt);
+      } catch (...) {
+        s_.reset();
+        throw;
+      }
     }
-    return py::make_tuple(Observation(), Info());
+    py::dict info = Info();
+    info["initial"] = py::dict(py::arg("translation_m") = Eigen::VectorXd(initial_.translation_m),
+                               py::arg("rotation_deg") = Eigen::VectorXd(initial_.rotation_deg));
+    return py::make_tuple(Observation(), info);
   }
 
   py::tuple Step(const py::object& v_arg) {
@@ -95,24 +129,27 @@ class Session {
     return RgbArray(rgb);
   }
 
-  // summary.json of the ended run (None before it ends).
+  // summary.json and log.csv's columns of the ended run: None while a run goes on, and those of
+  // the last run after close().
   py::object Summary() const {
-    if (!s_ || !s_->done()) return py::none();
+    if (!s_) return ended_summary_;
+    if (!s_->done()) return py::none();
     return JsonToPy(const_cast<ServoSession&>(*s_).Finish().summary);
+  }
+  py::object Log() const {
+    if (!s_) return ended_log_;
+    if (!s_->done()) return py::none();
+    return LogArrays(const_cast<ServoSession&>(*s_).Finish().log);
   }
 
   std::string Out() const { return out_; }
 
   void Close() {
-    if (s_) {
-      std::unique_ptr<ServoSession> s = std::move(s_);  // closed once, even if Finish throws
-      s->Finish();
-    }
-    if (!scratch_.empty()) {
-      std::error_code ec;
-      fs::remove_all(scratch_, ec);
-      scratch_.clear();
-    }
+    if (!s_) return;
+    std::unique_ptr<ServoSession> s = std::move(s_);  // closed once, even if Finish throws
+    const RunResult& r = s->Finish();
+    ended_summary_ = JsonToPy(r.summary);
+    ended_log_ = LogArrays(r.log);
   }
 
  private:
@@ -146,11 +183,15 @@ class Session {
     return info;
   }
 
+  py::object scenario_arg_;
+  std::vector<std::string> sets_;
   Scenario scenario_;
   std::string out_;
   bool frames_ = false;
-  std::string scratch_;
+  std::optional<campaign::PoseSampler> sampler_;
+  InitialConfig initial_;
   std::unique_ptr<ServoSession> s_;
+  py::object ended_summary_ = py::none(), ended_log_ = py::none();
 };
 
 }  // namespace
@@ -159,12 +200,17 @@ void BindSession(py::module_& m) {
   py::class_<Session>(m, "Session",
                       "One servo run a frame at a time, with Gymnasium's Env conventions "
                       "(docs/python.md, \"Sessions\")")
-      .def(py::init<const py::object&, const py::object&, const py::object&, const py::object&>(),
+      .def(py::init<const py::object&, const py::object&, const py::object&, const py::object&,
+                    const py::object&>(),
            py::arg("scenario") = py::none(), py::arg("set") = py::list(),
-           py::arg("out") = py::none(), py::arg("frames") = false)
+           py::arg("out") = py::none(), py::arg("frames") = false,
+           py::arg("initial_sampler") = py::none())
       .def("reset", &Session::Reset, py::arg("seed") = py::none(), py::arg("options") = py::none(),
-           "(obs, info): teach, go to the initial pose, observe frame 0. seed, when given, seeds "
-           "the sensor noise (perturbations.sensor.seed).")
+           "(obs, info): a new run in the same world (the MuJoCo model and GL context kept): "
+           "teach, go to the initial pose, observe frame 0. seed seeds the sensor noise "
+           "(perturbations.sensor.seed) and the initial_sampler's draws; options: "
+           "{'initial': {'translation_m': [3], 'rotation_deg': [3]}, 'set': ['key=value', ...]} "
+           "(initial.*, desired.*, servo.*, success.*, perturbations.* only).")
       .def("step", &Session::Step, py::arg("v"),
            "(obs, reward, terminated, truncated, info): the camera twist v (6, the controller's "
            "camera frame) for one frame, then the next frame. terminated: a stop rule ended the "
@@ -172,7 +218,11 @@ void BindSession(py::module_& m) {
       .def("render", &Session::Render, "The camera's RGB view now, H x W x 3 uint8.")
       .def("close", &Session::Close, "End the run (status interrupted if it had not ended); "
                                      "writes summary.json")
-      .def_property_readonly("summary", &Session::Summary, "summary.json of the ended run, or None")
+      .def_property_readonly("summary", &Session::Summary,
+                             "summary.json of the ended run (kept after close()), or None")
+      .def_property_readonly("log", &Session::Log,
+                             "log.csv of the ended run as {column: numpy array}, as pmvs.run's "
+                             "(kept after close()), or None")
       .def_property_readonly("out", &Session::Out, "the run folder given as out= ('' for none)")
       .def("__enter__", [](Session& s) -> Session& { return s; })
       .def("__exit__", [](Session& s, py::args) { s.Close(); });

@@ -105,13 +105,6 @@ std::string ResolveBase(const Context& ctx, const YAML::Node& node, const std::s
            " and in the working folder)");
 }
 
-// kind list: one shell of the listed poses (shells and per_shell follow from the list).
-void NormalizeSampler(SamplerConfig* s) {
-  if (s->kind != SamplerKind::kList) return;
-  s->shells = 1;
-  s->per_shell = static_cast<int>(s->poses.size());
-}
-
 CampaignConfig ParseTree(YAML::Node root, const std::string& source, const fs::path& dir,
                          const std::vector<std::string>& sets) {
   Context ctx{source, {}};
@@ -139,6 +132,12 @@ CampaignConfig ParseTree(YAML::Node root, const std::string& source, const fs::p
 }
 
 }  // namespace
+
+void NormalizeSampler(SamplerConfig* s) {
+  if (s->kind != SamplerKind::kList) return;
+  s->shells = 1;
+  s->per_shell = static_cast<int>(s->poses.size());
+}
 
 std::string SuccessText(const SuccessConfig& s) {
   char buf[200];

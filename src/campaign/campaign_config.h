@@ -74,6 +74,9 @@ CampaignConfig ParseCampaign(const std::string& yaml_text, const std::string& so
 
 // The schema: every key, once (docs/schema.md). The parser, ToJson and FromJson walk it.
 void Fields(FieldVisitor& v, SamplerConfig& s);
+// After reading a sampler: kind list is one shell of the listed poses (shells and per_shell
+// follow from the list).
+void NormalizeSampler(SamplerConfig* s);
 void Fields(FieldVisitor& v, CampaignConfig& c);
 
 // What identifies the campaign's runs (everything but provenance): resume and merge compare it.

@@ -37,8 +37,11 @@ CsvLog::CsvLog(const std::string& path, const std::vector<Column>& columns) : pa
       for (int i = 0; i < c.size; ++i) header_.push_back(c.name + "_" + std::to_string(i));
     }
   }
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw InputError(path + ": cannot create log: " + std::strerror(errno));
+  memory_ = path.empty();
+  if (!memory_) {
+    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw InputError(path + ": cannot create log: " + std::strerror(errno));
+  }
   std::string line;
   for (std::size_t i = 0; i < header_.size(); ++i) line += (i ? "," : "") + header_[i];
   Write(line + "\n");
@@ -116,6 +119,11 @@ void CsvLog::EndRow() {
 }
 
 void CsvLog::Write(const std::string& line) {
+  if (memory_) {
+    if (closed_) throw std::logic_error("the in-memory log is closed");
+    bytes_ += line.size();
+    return;
+  }
   if (fd_ < 0) throw std::logic_error(path_ + ": log is closed");
   // A full disk can take part of a line (a short write) and refuse the rest: cut the file back
   // to its last whole row before reporting, so the log stays valid (README, "log.csv").
@@ -141,6 +149,7 @@ void CsvLog::Flush() {
 }
 
 void CsvLog::Close() {
+  closed_ = true;
   if (fd_ < 0) return;
   ::fsync(fd_);
   ::close(fd_);

@@ -18,7 +18,8 @@ class CsvLog {
     int size = 1;
   };
 
-  // Creates (truncates) the file and writes the header. Throws InputError naming the file.
+  // Creates (truncates) the file and writes the header. Throws InputError naming the file. An
+  // empty path writes no file: the rows are only kept in memory (KeepRows).
   CsvLog(const std::string& path, const std::vector<Column>& columns);
   ~CsvLog();
   CsvLog(const CsvLog&) = delete;
@@ -61,6 +62,7 @@ class CsvLog {
 
   std::string path_;
   int fd_ = -1;
+  bool memory_ = false, closed_ = false;  // memory_: no file (an empty path)
   std::vector<std::string> header_;
   std::string row_;
   int cells_ = 0;

@@ -1,6 +1,7 @@
 #include "loop/mujoco_plant.h"
 
 #include <cmath>
+#include <set>
 
 #include "core/error.h"
 #include "render/gl_context.h"
@@ -55,7 +56,9 @@ namespace {
 
 class MujocoPlant : public ServoPlant {
  public:
-  MujocoPlant(const Scenario& s) : w_(CreateServoWorld(s)) {
+  // The model as built (scene, camera, robot model), before any perturbation edits it: Reset
+  // copies it back.
+  MujocoPlant(const Scenario& s) : w_(CreateServoWorld(s)), built_(mj_copyModel(nullptr, w_->m())) {
     overview_ = mj_name2id(w_->m(), mjOBJ_CAMERA, "overview");
   }
 
@@ -72,11 +75,22 @@ class MujocoPlant : public ServoPlant {
   Vector6d JointPositions() const override { return w_->robot->JointPositions(); }
   Vector6d JointVelocities() const override { return w_->robot->JointVelocities(); }
   double time() const override { return w_->d()->time; }
+  void Reset() override {
+    mj_copyModel(w_->m(), built_.get());
+    for (int id : edited_textures_) w_->renderer->UploadTexture(id);
+    edited_textures_.clear();
+    mj_resetData(w_->m(), w_->d());
+    mj_forward(w_->m(), w_->d());
+  }
 
   std::unique_ptr<PerturbationEngine> MakePerturbations(const Scenario& s) override {
     std::unique_ptr<PerturbationEngine> e = MakePerturbationEngine(s.perturbations, PerturbationContextOf(s), w_->m());
     Renderer* renderer = w_->renderer.get();
-    e->set_texture_uploader([renderer](int id) { renderer->UploadTexture(id); });
+    std::set<int>* edited = &edited_textures_;
+    e->set_texture_uploader([renderer, edited](int id) {
+      renderer->UploadTexture(id);
+      edited->insert(id);
+    });
     return e;
   }
   void ApplyTeachPerturbations(PerturbationEngine& e) override { e.ApplyTeach(w_->m(), w_->d()); }
@@ -90,6 +104,8 @@ class MujocoPlant : public ServoPlant {
 
  private:
   std::unique_ptr<ServoWorld> w_;
+  ModelPtr built_;
+  std::set<int> edited_textures_;  // textures a perturbation changed since the last reset
   int overview_ = -1;
 };
 

@@ -80,6 +80,11 @@ class RaycastPlant : public ServoPlant {
   Vector6d JointPositions() const override { return Vector6d::Constant(NAN); }
   Vector6d JointVelocities() const override { return Vector6d::Constant(NAN); }
   double time() const override { return time_; }
+  void Reset() override {
+    world_T_camera_ = Eigen::Isometry3d::Identity();
+    speed_ = 0;
+    time_ = 0;
+  }
 
   // No MuJoCo model: the mechanisms that act on it refuse to be built (perturb/perturbation.h).
   std::unique_ptr<PerturbationEngine> MakePerturbations(const Scenario& s) override {

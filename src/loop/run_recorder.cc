@@ -56,7 +56,7 @@ void RunRecorder::Taught(const GrayImage& desired, const std::vector<std::string
                          const std::vector<std::string>& diagnostics) {
   desired_ = desired;
   if (opt_.write_frames) WritePng(dir_ + "/desired.png", desired);
-  log_ = std::make_unique<RunLog>(dir_ + "/log.csv", names, diagnostics);
+  log_ = std::make_unique<RunLog>(opt_.write_files ? dir_ + "/log.csv" : "", names, diagnostics);
   if (opt_.keep_log) log_->KeepRows();
 }
 

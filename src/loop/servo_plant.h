@@ -50,6 +50,11 @@ class ServoPlant {
   virtual Vector6d JointVelocities() const = 0;
   // Simulated time, seconds.
   virtual double time() const = 0;
+  // Back to the state construction left, for the next run in the same world
+  // (ServoSession::Reset): simulated time 0, at rest, every edit of the world undone (the MuJoCo
+  // plant: the model as built, mj_resetData and mj_forward, textures re-uploaded where a
+  // perturbation changed them; the GL context is kept).
+  virtual void Reset() = 0;
 
   // The scenario's perturbations on this plant: the engine, and its world-side hooks applied to
   // what this plant simulates (lights, materials, occluders need the MuJoCo world; the ray-cast

@@ -26,6 +26,9 @@ struct RunOptions {
   bool handle_signals = true;
   // Keep log.csv's rows in memory too (RunResult::log), for pmvs.run.
   bool keep_log = false;
+  // false: nothing is written (no folder, lock, images or summary.json); log.csv's rows are kept
+  // in memory only (RunResult::log), as pmvs.Session does without out= (docs/python.md).
+  bool write_files = true;
 };
 
 struct RunResult {

@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "core/error.h"
 #include "core/plane_warp.h"
 #include "io/atomic_file.h"
 #include "io/output_lock.h"
@@ -44,22 +45,39 @@ double PlaneDistance(const Eigen::Isometry3d& camera_T_target) {
   return -camera_T_target.inverse().translation().z();
 }
 
-// One process per output folder (io/output_lock.h), taken before anything in it is touched.
-std::unique_ptr<OutputLock> LockOutput(const std::string& dir) {
+// One process per output folder (io/output_lock.h), taken before anything in it is touched;
+// none when nothing is written (RunOptions::write_files).
+std::unique_ptr<OutputLock> LockOutput(const std::string& dir, const RunOptions& o) {
+  if (!o.write_files) return nullptr;
   CheckWritableDir(dir);
   return std::make_unique<OutputLock>(dir);
 }
 
+// Without files there are no images either, and the log is kept in memory.
+RunOptions Effective(RunOptions o) {
+  if (!o.write_files) o.write_frames = false, o.video = false, o.keep_log = true;
+  return o;
+}
+
+std::string OutDir(const Scenario& sc, const RunOptions& o) {
+  return o.out_dir.empty() ? sc.output.dir : o.out_dir;
+}
+
 }  // namespace
 
+// What teaching left, kept for a reset that shows the law the same desired view again.
+struct TaughtView {
+  GrayImage desired;
+};
+
 struct ServoSession::State {
-  State(const Scenario& s, const RunOptions& o)
+  State(const Scenario& s, const RunOptions& o, std::unique_ptr<ServoPlant> kept = nullptr)
       : sc(s),
-        opt(o),
-        lock(LockOutput(o.out_dir.empty() ? sc.output.dir : o.out_dir)),
-        dir(RunRecorder::CheckOutput(o.out_dir.empty() ? sc.output.dir : o.out_dir, opt)),
+        opt(Effective(o)),
+        lock(LockOutput(OutDir(sc, opt), opt)),
+        dir(opt.write_files ? RunRecorder::CheckOutput(OutDir(sc, opt), opt) : std::string()),
         law(MakeServoLaw(sc.servo)),
-        plant(MakeServoPlant(sc)),
+        plant(kept ? std::move(kept) : MakeServoPlant(sc)),
         recorder(sc, opt, dir, *plant),
         windows(MakeStopWindows(sc.servo.stop, LawGain(*law, sc.servo), 1.0 / sc.camera.rate_hz)),
         stop(sc.servo, windows) {}
@@ -87,6 +105,7 @@ struct ServoSession::State {
   int iterations = 0;
   bool truncated = false;
   std::optional<RunResult> result;
+  TaughtView taught;
 };
 
 namespace {
@@ -101,12 +120,16 @@ void Prepare(State& r) {
   r.w_T_init = r.plant->world_T_target() * InitialTargetPose(r.sc).inverse();
 }
 
-// Render the desired view, as a robot is taught by showing, then go to the initial pose.
-void Teach(State& r) {
+// Render the desired view, as a robot is taught by showing, then go to the initial pose. With
+// `seen`, the view of an earlier run of the same world, desired pose and world-side perturbations
+// (ServoSession::Reset), the camera goes through the same motions but the view is not rendered
+// again.
+void Teach(State& r, const TaughtView* seen = nullptr) {
   ServoPlant& w = *r.plant;
   w.PlaceCamera(r.w_T_des);
   w.ApplyTeachPerturbations(*r.perturb);
-  const GrayImage desired = w.RenderGray();
+  r.taught.desired = seen ? seen->desired : w.RenderGray();
+  const GrayImage& desired = r.taught.desired;
   Plane plane_des = PlaneFromPose(w.TargetInCamera());
   const double zscale = r.perturb->ControllerZstar(1.0 / plane_des.C) * plane_des.C;
   plane_des.A /= zscale, plane_des.B /= zscale, plane_des.C /= zscale;
@@ -234,13 +257,55 @@ nlohmann::json Summarize(State& r, StopVerdict verdict, int iterations) {
 
 }  // namespace
 
+namespace {
+
+// The scenario keys that make the world (the plant's model, renderer and robot): a reset keeps
+// them. The keys that make the desired view: the world, the desired pose and the world-side
+// perturbations (the sensor, exposure, calibration and robot ones act after the render).
+nlohmann::json WorldKeys(const nlohmann::json& j) {
+  nlohmann::json w;
+  for (const char* k : {"scene", "texture", "camera", "target", "robot", "physics"}) w[k] = j[k];
+  return w;
+}
+
+nlohmann::json ViewKeys(const nlohmann::json& j) {
+  nlohmann::json v = WorldKeys(j);
+  v["desired"] = j["desired"];
+  v["perturbations"] = j["perturbations"];
+  for (const char* k : {"sensor", "exposure", "calibration", "robot"}) v["perturbations"].erase(k);
+  return v;
+}
+
+void Start(State& r, const TaughtView* seen) {
+  Prepare(r);
+  Teach(r, seen);
+  if (r.opt.handle_signals) InstallInterruptHandlers();
+  if (r.sc.servo.max_iterations > 0) Observe(r, 0);
+  else r.verdict = r.stop.OutOfIterations(), r.truncated = true;
+}
+
+}  // namespace
+
 ServoSession::ServoSession(const Scenario& sc, const RunOptions& opt)
     : r_(std::make_unique<State>(sc, opt)) {
-  Prepare(*r_);
-  Teach(*r_);
-  if (opt.handle_signals) InstallInterruptHandlers();
-  if (sc.servo.max_iterations > 0) Observe(*r_, 0);
-  else r_->verdict = r_->stop.OutOfIterations(), r_->truncated = true;
+  Start(*r_, nullptr);
+}
+
+void ServoSession::Reset(const Scenario& sc, const RunOptions& opt) {
+  Finish();
+  const nlohmann::json before = ToJson(r_->sc), after = ToJson(sc);
+  if (WorldKeys(before) != WorldKeys(after)) {
+    throw InputError("a reset keeps the world: scene, texture, camera, target, robot and physics "
+                     "cannot change (make a new session)");
+  }
+  std::unique_ptr<State> old = std::move(r_);
+  old->plant->Reset();
+  const bool same_view = ViewKeys(before) == ViewKeys(after);
+  const TaughtView seen = std::move(old->taught);
+  std::unique_ptr<ServoPlant> plant = std::move(old->plant);
+  old.reset();
+  r_ = std::make_unique<State>(sc, opt, std::move(plant));
+  Start(*r_, same_view ? &seen : nullptr);
 }
 
 ServoSession::~ServoSession() = default;
@@ -266,7 +331,7 @@ const RunResult& ServoSession::Finish() {
   RunResult res;
   res.out_dir = r.dir;
   res.summary = Summarize(r, *r.verdict, r.iterations);
-  WriteJsonAtomic(r.dir + "/summary.json", res.summary);
+  if (r.opt.write_files) WriteJsonAtomic(r.dir + "/summary.json", res.summary);
   res.status = RunStatusFromName(res.summary["status"].get<std::string>());
   res.success = res.summary["success"].get<bool>();
   res.iterations = r.iterations;

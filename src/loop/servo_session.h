@@ -5,6 +5,7 @@
 //   ServoSession s(scenario, options);   // prepare, teach, observe frame 0
 //   while (!s.done()) s.Step(s.command().v);
 //   RunResult r = s.Finish();            // final images, summary.json
+//   s.Reset(scenario2, options);         // the next run, in the same world
 //
 // Each observation is one camera frame: the image, the law's command for it (features, error,
 // twist) and the stop policy's verdict on it. Step(v) sends v to the robot for one frame, then
@@ -37,6 +38,14 @@ class ServoSession {
   // Closes the run (an unfinished one ends `interrupted`, "closed before it ended"), writes the
   // final images and summary.json. Once; later calls return the same result.
   const RunResult& Finish();
+  // Finishes this run and starts another of `scenario` in the same world: the plant is reset
+  // (ServoPlant::Reset: the MuJoCo model as built, mj_resetData, the same GL context), then
+  // prepare, teach and observe frame 0 as the constructor does, so the run is the one a new
+  // session of `scenario` would make, bit for bit. The desired view is rendered again only when
+  // the desired pose or a world-side perturbation changed; the law is made anew and taught. The
+  // world's keys (scene, texture, camera, target, robot, physics) must not change: InputError.
+  // After a throw the session has no run and must not be used.
+  void Reset(const Scenario& scenario, const RunOptions& options);
 
   // The observed frame: its index, the law's input image (gray 0..255, after the sensor), the
   // law's command (its s, s*, e and twist; v is zero on a stopping frame), the controller's
