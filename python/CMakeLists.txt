@@ -18,3 +18,17 @@ target_compile_definitions(pmvs_python PRIVATE PMVS_PYTHON_TO_PREFIX="${_to_pref
 # The module runs `pmvs run` workers for campaigns (py_campaign.cc): build the binary with it.
 add_dependencies(pmvs_python pmvs)
 install(TARGETS pmvs_python LIBRARY DESTINATION ${PMVS_PYTHON_INSTALL_DIR} COMPONENT python)
+# pmvs.gym (python/py_gym.cc) runs python/servo_env.py, compiled in as a raw string so that the
+# module stays one file: servo_env_source.inc is rewritten when the .py file changes.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/servo_env.py _env_src)
+set(_env_inc ${CMAKE_CURRENT_BINARY_DIR}/servo_env_source.inc)
+set(_env_new "R\"pmvs_py(${_env_src})pmvs_py\"\n")
+set(_env_old "")
+if(EXISTS ${_env_inc})
+  file(READ ${_env_inc} _env_old)
+endif()
+if(NOT _env_old STREQUAL _env_new)
+  file(WRITE ${_env_inc} "${_env_new}")
+endif()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/servo_env.py)
+target_include_directories(pmvs_python PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

@@ -33,4 +33,5 @@ PYBIND11_MODULE(pmvs, m) {
   BindLaws(m);
   BindCampaign(m);
   BindSession(m);
+  BindGym(m);
 }

@@ -3,6 +3,8 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 
@@ -86,6 +88,16 @@ py::array_t<float> ToUnitArray(const GrayImage& image) {
   float* p = a.mutable_data();
   const float* q = image.data();
   for (Eigen::Index i = 0; i < image.size(); ++i) p[i] = q[i] * (1.0f / 255.0f);
+  return a;
+}
+
+py::array_t<std::uint8_t> ToByteArray(const GrayImage& image) {
+  py::array_t<std::uint8_t> a({image.rows(), image.cols()});
+  std::uint8_t* p = a.mutable_data();
+  const float* q = image.data();
+  for (Eigen::Index i = 0; i < image.size(); ++i) {
+    p[i] = static_cast<std::uint8_t>(std::lrint(std::clamp(q[i], 0.0f, 255.0f)));
+  }
   return a;
 }
 

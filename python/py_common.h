@@ -40,8 +40,9 @@ ImageArg ToImage(const py::handle& array, const std::string& what);
 // The image on the 0..255 scale as floats (a copy).
 GrayImage GrayOf(const ImageArg& image);
 
-// A 0..255 gray image as float32 in [0, 1], H x W.
+// A 0..255 gray image as float32 in [0, 1], H x W; or as uint8 0..255, rounded to the nearest.
 py::array_t<float> ToUnitArray(const GrayImage& image);
+py::array_t<std::uint8_t> ToByteArray(const GrayImage& image);
 
 // (A, B, C) of the plane 1/Z = A x + B y + C, from any sequence of three numbers.
 Plane ToPlane(const py::handle& seq, const std::string& what);
@@ -79,6 +80,7 @@ void BindRun(py::module_& m);       // py_run.cc: render, run
 void BindLaws(py::module_& m);      // py_law.cc: ServoLaw, Frame, Command, register_law
 void BindCampaign(py::module_& m);  // py_campaign.cc: campaign
 void BindSession(py::module_& m);   // py_session.cc: Session
+void BindGym(py::module_& m);       // py_gym.cc: the submodule pmvs.gym (servo_env.py)
 
 // log.csv's columns (RunResult::log) as {column: numpy array}: float64, or str for text columns.
 py::dict LogArrays(const std::vector<CsvLog::TableColumn>& table);

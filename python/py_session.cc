@@ -42,12 +42,18 @@ RunOptions SessionOptions(const std::string& out, bool frames) {
 class Session {
  public:
   Session(const py::object& scenario, const py::object& set, const py::object& out,
-          const py::object& frames, const py::object& initial_sampler)
+          const py::object& frames, const py::object& initial_sampler,
+          const py::object& image_dtype)
       : scenario_arg_(scenario),
         sets_(SetsArg(set, "set")),
         scenario_(LoadScenarioArg(scenario, sets_)),
         out_(PathArg(out, "out").value_or("")),
         frames_(BoolArg(frames, "frames")) {
+    const std::string dtype = StrArg(image_dtype, "image_dtype");
+    if (dtype != "float32" && dtype != "uint8") {
+      throw py::value_error("image_dtype: must be float32 or uint8, got '" + dtype + "'");
+    }
+    bytes_ = dtype == "uint8";
     if (auto c = SamplerArg(initial_sampler, "initial_sampler")) {
       sampler_.emplace(*c);
     }
@@ -143,6 +149,8 @@ class Session {
   }
 
   std::string Out() const { return out_; }
+  // The scenario as resolved (summary.json's "scenario"), without a reset's options.
+  py::object ScenarioDict() const { return JsonToPy(ToJson(scenario_)); }
 
   void Close() {
     if (!s_) return;
@@ -156,7 +164,8 @@ class Session {
   py::dict Observation() const {
     const ServoCommand& c = s_->command();
     py::dict obs;
-    obs["image"] = ToUnitArray(s_->image());
+    if (bytes_) obs["image"] = ToByteArray(s_->image());
+    else obs["image"] = ToUnitArray(s_->image());
     obs["k"] = s_->intrinsics();
     obs["s"] = c.s;
     obs["error"] = c.e;
@@ -170,10 +179,21 @@ class Session {
     py::dict info;
     info["iteration"] = s_->iteration();
     info["pose_error"] = py::dict(py::arg("translation_norm_mm") = pe.translation_norm_mm(),
-                                  py::arg("rotation_norm_deg") = pe.rotation_norm_deg());
+                                  py::arg("rotation_norm_deg") = pe.rotation_norm_deg(),
+                                  py::arg("translation_mm") = Eigen::VectorXd(pe.translation_mm),
+                                  py::arg("rotation_deg") = Eigen::VectorXd(pe.rotation_deg));
     info["command"] = Eigen::VectorXd(c.v);  // the law's own twist for this frame
     info["error_norm"] = c.error_norm;
     info["law_status"] = LawStatusName(c.status);
+    const Eigen::Matrix4d pose = s_->camera_pose().matrix();
+    info["camera_pose"] = pose;  // world_T_camera, CV camera frame
+    const FrameRecord& rec = s_->record();
+    info["q"] = rec.q;
+    info["qdot"] = rec.qdot;
+    const FrameMotion& motion = s_->motion();
+    info["achieved_twist"] = Eigen::VectorXd(motion.achieved);  // over the frame that led here
+    info["velocity_scale"] = motion.velocity_scale;
+    info["joint_limit"] = rec.joint_limit;
     if (s_->done()) {
       const nlohmann::json& summary = const_cast<ServoSession&>(*s_).Finish().summary;
       info["status"] = summary["status"].get<std::string>();
@@ -188,6 +208,7 @@ class Session {
   Scenario scenario_;
   std::string out_;
   bool frames_ = false;
+  bool bytes_ = false;  // obs["image"] as uint8 0..255 rather than float32 [0, 1]
   std::optional<campaign::PoseSampler> sampler_;
   InitialConfig initial_;
   std::unique_ptr<ServoSession> s_;
@@ -201,10 +222,10 @@ void BindSession(py::module_& m) {
                       "One servo run a frame at a time, with Gymnasium's Env conventions "
                       "(docs/python.md, \"Sessions\")")
       .def(py::init<const py::object&, const py::object&, const py::object&, const py::object&,
-                    const py::object&>(),
+                    const py::object&, const py::object&>(),
            py::arg("scenario") = py::none(), py::arg("set") = py::list(),
            py::arg("out") = py::none(), py::arg("frames") = false,
-           py::arg("initial_sampler") = py::none())
+           py::arg("initial_sampler") = py::none(), py::arg("image_dtype") = "float32")
       .def("reset", &Session::Reset, py::arg("seed") = py::none(), py::arg("options") = py::none(),
            "(obs, info): a new run in the same world (the MuJoCo model and GL context kept): "
            "teach, go to the initial pose, observe frame 0. seed seeds the sensor noise "
@@ -224,6 +245,8 @@ void BindSession(py::module_& m) {
                              "log.csv of the ended run as {column: numpy array}, as pmvs.run's "
                              "(kept after close()), or None")
       .def_property_readonly("out", &Session::Out, "the run folder given as out= ('' for none)")
+      .def_property_readonly("scenario", &Session::ScenarioDict,
+                             "the scenario as resolved, a dict as summary.json's 'scenario'")
       .def("__enter__", [](Session& s) -> Session& { return s; })
       .def("__exit__", [](Session& s, py::args) { s.Close(); });
 }

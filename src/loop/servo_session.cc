@@ -346,6 +346,9 @@ const GrayImage& ServoSession::image() const { return r_->image; }
 const ServoCommand& ServoSession::command() const { return r_->cmd; }
 const Intrinsics& ServoSession::intrinsics() const { return r_->k_ctl; }
 PoseError ServoSession::pose_error() const { return r_->rec.pose; }
+const FrameRecord& ServoSession::record() const { return r_->rec; }
+const FrameMotion& ServoSession::motion() const { return r_->arrived; }
+Eigen::Isometry3d ServoSession::camera_pose() const { return r_->plant->CameraPose(); }
 const ServoLaw& ServoSession::law() const { return *r_->law; }
 RgbImage ServoSession::RenderRgb() { return r_->plant->RenderRgb(); }
 

@@ -16,7 +16,9 @@
 #include "control/servo_law.h"
 #include "core/image.h"
 #include "loop/pose_error.h"
+#include "loop/run_log.h"
 #include "loop/servo_run.h"
+#include "robot/robot_model.h"
 
 namespace pmvs {
 
@@ -55,6 +57,12 @@ class ServoSession {
   const ServoCommand& command() const;
   const Intrinsics& intrinsics() const;
   PoseError pose_error() const;
+  // The frame's log row as recorded (joint positions and velocities, pose error, border and
+  // joint-limit facts), the motion that led to it (the achieved twist, the joint-velocity
+  // scaling; zero before the first move) and world_T_camera now.
+  const FrameRecord& record() const;
+  const FrameMotion& motion() const;
+  Eigen::Isometry3d camera_pose() const;
   // The law, for its interaction matrix (ServoLaw::InteractionMatrix) and names.
   const ServoLaw& law() const;
   // The camera's colour view now (no sensor model), as `pmvs render`.
