@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """pmvs.Session's reset and step costs (docs/python.md, "Training"), in one process:
 
-- reset: the median wall time of RESETS calls of `reset()` on one session, each after a short
+- reset: the median wall time of RESETS calls of `reset()` on one pmvs.Session, reused, each after a short
   episode of EPISODE steps (the law's own twist), against a fresh `pmvs.Session(...)` plus its
   first `reset()` (what a reset cost when it rebuilt the world);
 - step: the median wall time of one `step()` from Python over FRAMES frames, against the same

@@ -46,7 +46,7 @@ class ServoSession {
   // session of `scenario` would make, bit for bit. The desired view is rendered again only when
   // the desired pose or a world-side perturbation changed; the law is made anew and taught. The
   // world's keys (scene, texture, camera, target, robot, physics) must not change: InputError.
-  // After a throw the session has no run and must not be used.
+  // After a throw this ServoSession has no run and must not be used.
   void Reset(const Scenario& scenario, const RunOptions& options);
 
   // The observed frame: its index, the law's input image (gray 0..255, after the sensor), the

@@ -1,6 +1,6 @@
 """pmvs.gym.ServoEnv (python/servo_env.py, docs/python.md "Training"): spaces that contain every
 observation, actions within the robot's bounds, determinism under a seed, the "terminal" stop
-rules, the documented reward and info, render(); against pmvs.run and the session's own log.
+rules, the documented reward and info, render(); against pmvs.run and its pmvs.Session's own log.
 With gymnasium importable, gymnasium's own check_env runs too."""
 import numpy as np
 import pytest

@@ -17,7 +17,7 @@ B = {"translation_m": [0.03, -0.02, 0.1], "rotation_deg": [4.0, -3.0, 12.0]}
 
 
 def episode(s, **reset):
-    """One run on the C++ law's twist to its end; (log, summary) from the session."""
+    """One run on the C++ law's twist to its end; (log, summary) from the pmvs.Session."""
     obs, info = s.reset(**reset)
     while True:
         obs, reward, terminated, truncated, info = s.step(info["command"])
@@ -132,7 +132,7 @@ def test_reset_options_are_checked():
                 s.reset(options=options)
             assert type(e.value) is kind
             assert __import__("re").fullmatch(message, str(e.value)), str(e.value)
-        obs, info = s.reset(options={"initial": B})   # and the session goes on
+        obs, info = s.reset(options={"initial": B})   # and s goes on working
         assert list(info["initial"]["translation_m"]) == B["translation_m"]
 
 
