@@ -33,5 +33,6 @@ PYBIND11_MODULE(pmvs, m) {
   BindLaws(m);
   BindCampaign(m);
   BindSession(m);
+  BindVectorSession(m);
   BindGym(m);
 }

@@ -80,6 +80,7 @@ void BindRun(py::module_& m);       // py_run.cc: render, run
 void BindLaws(py::module_& m);      // py_law.cc: ServoLaw, Frame, Command, register_law
 void BindCampaign(py::module_& m);  // py_campaign.cc: campaign
 void BindSession(py::module_& m);   // py_session.cc: Session
+void BindVectorSession(py::module_& m);  // py_vector_session.cc: VectorSession
 void BindGym(py::module_& m);       // py_gym.cc: the submodule pmvs.gym (servo_env.py)
 
 // log.csv's columns (RunResult::log) as {column: numpy array}: float64, or str for text columns.
