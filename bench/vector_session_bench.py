@@ -57,7 +57,7 @@ def main():
         vec.append(fps)
     one, many, vec = (statistics.median(x) for x in (one, many, vec))
     print(f"{a.size} {' '.join(a.set)}: frames per second, median of {a.rounds} rounds")
-    print(f"  one Session {one:.0f}; {a.n} Sessions in turn {many:.0f} ({many / one:.2f}x); "
+    print(f"  a single pmvs.Session {one:.0f}; {a.n} Sessions in turn {many:.0f} ({many / one:.2f}x); "
           f"VectorSession({a.n}), {threads} threads, {vec:.0f} ({vec / one:.2f}x)")
 
 
