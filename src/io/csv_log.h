@@ -19,7 +19,8 @@ class CsvLog {
   };
 
   // Creates (truncates) the file and writes the header. Throws InputError naming the file, also
-  // when it is a symbolic link or not a plain file (OpenOutputFile, io/atomic_file.h).
+  // when it is a symbolic link or not a plain file (OpenOutputFile, io/atomic_file.h). An empty
+  // path writes no file: the rows are only kept in memory (KeepRows).
   CsvLog(const std::string& path, const std::vector<Column>& columns);
   ~CsvLog();
   CsvLog(const CsvLog&) = delete;
@@ -62,6 +63,7 @@ class CsvLog {
 
   std::string path_;
   int fd_ = -1;
+  bool memory_ = false, closed_ = false;  // memory_: no file (an empty path)
   std::vector<std::string> header_;
   std::string row_;
   int cells_ = 0;

@@ -30,6 +30,9 @@ struct RunOptions {
   // refused, unless force (`--force`) or the scenario's output.overwrite is set; then those
   // outputs (RunRecorder::kRunFiles) are removed first.
   bool force = false;
+  // false: nothing is written (no folder, lock, images or summary.json); log.csv's rows are kept
+  // in memory only (RunResult::log), as pmvs.Session does without out= (docs/python.md).
+  bool write_files = true;
 };
 
 struct RunResult {
