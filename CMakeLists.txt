@@ -34,7 +34,10 @@ endif()
 include(GNUInstallDirs)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(mujoco REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+# Image files through libpng and libjpeg (src/io/png_codec.h, jpeg_decode.h); OpenCV is only a
+# reference in some tests and the benchmarks (tests/CMakeLists.txt, bench/CMakeLists.txt).
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -116,7 +119,7 @@ add_library(pmvs_sim STATIC ${PMVS_SIM_SRC})
 target_include_directories(pmvs_sim PRIVATE ${EGL_INCLUDE_DIRS})
 target_compile_definitions(pmvs_sim PRIVATE PMVS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(pmvs_sim PUBLIC pmvs_math mujoco::mujoco PkgConfig::OSMESA ${CMAKE_DL_LIBS}
-  ${OpenCV_LIBS} yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
+  PNG::PNG JPEG::JPEG yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
 
 # The Python module (python/) links both libraries into a shared object.
 set_target_properties(pmvs_math pmvs_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)

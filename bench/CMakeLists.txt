@@ -1,6 +1,7 @@
 find_package(benchmark REQUIRED)
 find_package(VISP QUIET)
 # bench/*_bench.cc: one Google Benchmark executable each. Run them with scripts/bench.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 # moments_bench needs only the math core (pmvs_math) with OpenCV and ViSP as references, so it
 # builds even while the simulator library (pmvs_sim) does not.
 file(GLOB _benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)

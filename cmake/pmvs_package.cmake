@@ -1,7 +1,7 @@
 # cpack -G DEB in the build folder: three Debian packages from the install rules
 # (cmake/pmvs_install.cmake):
 #   pmvs      bin/pmvs and share/pmvs; Depends from dpkg-shlibdeps on the binary (MuJoCo, OSMesa,
-#             OpenCV, yaml-cpp, ...), plus libegl1, which pmvs opens with dlopen (--gl egl) and so
+#             libpng, libjpeg, yaml-cpp, ...), plus libegl1, which pmvs opens with dlopen (--gl egl) and so
 #             is invisible to dpkg-shlibdeps; the report's Python packages and ffmpeg are Recommends.
 #   pmvs-dev  headers, static libraries, the CMake package; Depends on the -dev packages that
 #             find_package(pmvs) looks for.
@@ -34,7 +34,7 @@ set(CPACK_COMPONENT_RUNTIME_DESCRIPTION
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME pmvs-dev)
 set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS
-  "pmvs (= ${PROJECT_VERSION}), libeigen3-dev, libmujoco-dev, libqhull-dev, libosmesa6-dev, libopencv-dev, libyaml-cpp-dev, nlohmann-json3-dev, pkg-config")
+  "pmvs (= ${PROJECT_VERSION}), libeigen3-dev, libmujoco-dev, libqhull-dev, libosmesa6-dev, libpng-dev, libjpeg-dev, libyaml-cpp-dev, nlohmann-json3-dev, pkg-config")
 set(CPACK_COMPONENT_DEV_DESCRIPTION
   "pmvs's libraries for other CMake projects: find_package(pmvs) gives pmvs::math and pmvs::sim.")
 if(TARGET pmvs_python)

@@ -1,4 +1,7 @@
 find_package(GTest REQUIRED)
+# OpenCV is a reference here only (pmvs itself reads and writes images with libpng and libjpeg):
+# linked into the tests that compare against it, below.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(VISP QUIET)
 include(GoogleTest)
 
@@ -44,6 +47,9 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/report_labels.cmake
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
   ${CMAKE_CURRENT_BINARY_DIR}/report_labels.cmake)
 pmvs_add_tests(robustness "robustness;gl" "pmvs_sim" ON)
+foreach(_t projection_test render_scene_test texture_path_test moments_simd_test image_decode_test)
+  target_link_libraries(${_t} PRIVATE ${OpenCV_LIBS})
+endforeach()
 if(VISP_FOUND)
   file(GLOB _visp_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/visp/*_test.cc)
   pmvs_add_tests(visp "unit;visp" "pmvs_math;${VISP_LIBRARIES}" OFF)

@@ -1,99 +1,93 @@
 #include "io/image_io.h"
 
-#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
+#include <iterator>
 #include <stdexcept>
 #include <vector>
 
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/decoded_image.h"
+#include "io/jpeg_decode.h"
+#include "io/png_codec.h"
+#include "io/pnm_decode.h"
 
 namespace pmvs {
 namespace {
 
-cv::Mat Decode(const std::string& path, int flags) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(path + ": image file not found");
-  cv::Mat m;
-  try {
-    m = cv::imread(path, flags);
-  } catch (const cv::Exception& e) {
-    throw InputError(path + ": cannot decode image: " + e.msg);
-  }
-  if (m.empty()) {
-    throw InputError(path + ": cannot decode image (unreadable, corrupt, or not PNG/PGM/JPEG)");
-  }
-  return m;
+const char kPngSignature[8] = {'\x89', 'P', 'N', 'G', '\r', '\n', '\x1a', '\n'};
+
+bool LooksLikePng(const std::string& bytes) {
+  return bytes.size() >= 8 && bytes.compare(0, 8, kPngSignature, 8) == 0;
 }
 
-void Encode(const std::string& path, const cv::Mat& m) {
-  std::vector<unsigned char> bytes;
-  bool ok = false;
-  try {
-    ok = cv::imencode(".png", m, bytes);
-  } catch (const cv::Exception& e) {
-    throw InputError(path + ": cannot encode PNG: " + e.msg);
-  }
-  if (!ok) throw InputError(path + ": cannot encode PNG");
-  WriteFileAtomic(path,
-                  std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+std::string CannotDecode(const std::string& path) {
+  return path + ": cannot decode image (unreadable, corrupt, or not PNG/PGM/JPEG)";
+}
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(CannotDecode(path));
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw InputError(CannotDecode(path));
+  return bytes;
+}
+
+// The file's format is told by its first bytes, not by its name.
+DecodedImage DecodeAny(const std::string& path, const std::string& bytes) {
+  if (LooksLikeJpeg(bytes)) return DecodeJpeg(path, bytes);
+  if (LooksLikePnm(bytes)) return DecodePnm(path, bytes);
+  if (LooksLikePng(bytes)) return DecodePng(path, bytes, PngRead::kUnchanged);
+  throw InputError(CannotDecode(path));
+}
+
+void Encode(const std::string& path, const std::uint8_t* pixels, int width, int height,
+            int channels) {
+  WriteFileAtomic(path, EncodePng(path, pixels, width, height, channels));
 }
 
 }  // namespace
 
 GrayImage ReadGrayImage(const std::string& path) {
-  cv::Mat m = Decode(path, cv::IMREAD_UNCHANGED);
-  double scale = 1.0;
-  if (m.depth() == CV_16U) {
-    scale = 255.0 / 65535.0;
-  } else if (m.depth() != CV_8U) {
-    throw InputError(path + ": unsupported pixel depth (only 8- and 16-bit images)");
-  }
-  cv::Mat f;
-  m.convertTo(f, CV_32F, scale);
-  const int channels = f.channels();
-  GrayImage out(f.rows, f.cols);
-  for (int v = 0; v < f.rows; ++v) {
-    const float* row = f.ptr<float>(v);
-    for (int u = 0; u < f.cols; ++u) {
-      const float* p = row + u * channels;
-      // OpenCV stores colour as B, G, R (, A); gray + alpha as G, A.
-      out(v, u) = channels >= 3 ? 0.114f * p[0] + 0.587f * p[1] + 0.299f * p[2] : p[0];
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(path + ": image file not found");
+  const DecodedImage m = DecodeAny(path, ReadAll(path));
+  // 16-bit samples scale as OpenCV's convertTo(CV_32F, 255 / 65535) did: in float, by the scale
+  // rounded to float.
+  const float scale = m.depth == 16 ? static_cast<float>(255.0 / 65535.0) : 1.0f;
+  const int channels = m.channels;
+  GrayImage out(m.height, m.width);
+  std::vector<float> row(static_cast<std::size_t>(m.width) * channels);
+  for (int v = 0; v < m.height; ++v) {
+    for (int u = 0; u < m.width; ++u)
+      for (int c = 0; c < channels; ++c)
+        row[u * channels + c] = m.depth == 16 ? static_cast<float>(m.Sample(u, v, c)) * scale
+                                              : static_cast<float>(m.Sample(u, v, c));
+    for (int u = 0; u < m.width; ++u) {
+      const float* p = row.data() + u * channels;
+      // R, G, B (, A); gray + alpha arrives as G, G, G, A.
+      out(v, u) = channels >= 3 ? 0.114f * p[2] + 0.587f * p[1] + 0.299f * p[0] : p[0];
     }
   }
   return out;
 }
 
 RgbImage ReadTexturePng(const std::string& path) {
-  static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(path + ": texture file not found");
-  std::ifstream in(path, std::ios::binary);
-  unsigned char head[8] = {};
-  in.read(reinterpret_cast<char*>(head), 8);
-  if (in.gcount() != 8 || std::memcmp(head, kSignature, 8) != 0) {
+  const std::string bytes = ReadAll(path);
+  if (!LooksLikePng(bytes)) {
     throw InputError(path + ": texture is not a PNG file (bad signature)");
   }
-  cv::Mat bgr = Decode(path, cv::IMREAD_COLOR);  // 8-bit, 3 channels, whatever the file holds
+  const DecodedImage m = DecodePng(path, bytes, PngRead::kRgb8);  // 8-bit R, G, B
   RgbImage out;
-  out.width = bgr.cols;
-  out.height = bgr.rows;
+  out.width = m.width;
+  out.height = m.height;
   out.data.resize(3 * out.width * out.height);
-  for (int v = 0; v < bgr.rows; ++v) {
-    const unsigned char* row = bgr.ptr<unsigned char>(v);
-    for (int u = 0; u < bgr.cols; ++u) {
-      std::uint8_t* p = out.pixel(u, v);
-      p[0] = row[3 * u + 2];
-      p[1] = row[3 * u + 1];
-      p[2] = row[3 * u + 0];
-    }
-  }
+  std::copy(m.bytes.begin(), m.bytes.end(), out.data.data());
   return out;
 }
 
@@ -103,19 +97,14 @@ void WritePng(const std::string& path, const GrayImage& image) {
 }
 
 void WritePng(const std::string& path, const Gray8Image& image) {
-  cv::Mat m(static_cast<int>(image.rows()), static_cast<int>(image.cols()), CV_8UC1,
-            const_cast<std::uint8_t*>(image.data()));
-  Encode(path, m);
+  Encode(path, image.data(), static_cast<int>(image.cols()), static_cast<int>(image.rows()), 1);
 }
 
 void WritePng(const std::string& path, const RgbImage& image) {
   if (image.data.size() != 3 * image.width * image.height) {
     throw std::invalid_argument(path + ": RgbImage data size does not match width * height");
   }
-  cv::Mat rgb(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.data.data()));
-  cv::Mat bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  Encode(path, bgr);
+  Encode(path, image.data.data(), image.width, image.height, 3);
 }
 
 }  // namespace pmvs

@@ -7,9 +7,10 @@
 
 namespace pmvs {
 
-// PNG, PGM/PPM or JPEG (whatever OpenCV's imread decodes), as gray values 0..255:
+// PNG (libpng), JPEG (libjpeg) or Netpbm P1..P6 (io/pnm_decode.h), told apart by their first
+// bytes, as gray values 0..255, the pixels OpenCV's imread(IMREAD_UNCHANGED) gave before:
 // - colour is converted with ITU-R BT.601 luma, Y = 0.299 R + 0.587 G + 0.114 B, in float (no
-//   rounding to 8 bits); an alpha channel is ignored;
+//   rounding to 8 bits); an alpha channel is ignored (gray + alpha goes through the formula too);
 // - 16-bit images are scaled by 255 / 65535, so they land on the same 0..255 scale.
 GrayImage ReadGrayImage(const std::string& path);
 

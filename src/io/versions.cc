@@ -3,10 +3,11 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Core>
-#include <opencv2/core/version.hpp>
 #include <string>
 
 #include "core/simd_dispatch.h"
+#include "io/jpeg_decode.h"
+#include "io/png_codec.h"
 
 namespace pmvs {
 namespace {
@@ -45,7 +46,8 @@ nlohmann::json SoftwareVersions() {
   j["mujoco"] = mj_versionString();
   j["mujoco_header"] = mjVERSION_HEADER;
   j["eigen"] = Dotted(EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION);
-  j["opencv"] = CV_VERSION;
+  j["libpng"] = PngLibraryVersion();    // at run time
+  j["libjpeg"] = JpegLibraryVersion();  // at build time (libjpeg has no run-time version call)
   // yaml-cpp 0.7's headers carry no version macro; a build may pass one in.
 #ifdef PMVS_YAML_CPP_VERSION
   j["yaml_cpp"] = PMVS_YAML_CPP_VERSION;

@@ -6,7 +6,7 @@
 
 namespace pmvs {
 
-// {"pmvs", "mujoco" (runtime mj_versionString), "mujoco_header", "eigen", "opencv", "yaml_cpp",
+// {"pmvs", "mujoco" (runtime mj_versionString), "mujoco_header", "eigen", "libpng", "libjpeg", "yaml_cpp",
 //  "nlohmann_json", "compiler", "simd" (the moment kernels in use), "build_type"}.
 nlohmann::json SoftwareVersions();
 // `pmvs --version`: "pmvs 0.1.0 (moment kernels: avx512-vnni)".

@@ -194,7 +194,7 @@ TEST(IoTest, JsonNonFiniteIsNull) {
 
 TEST(IoTest, VersionsNameTheLibraries) {
   nlohmann::json v = SoftwareVersions();
-  for (const char* key : {"pmvs", "mujoco", "eigen", "opencv", "yaml_cpp", "compiler"}) {
+  for (const char* key : {"pmvs", "mujoco", "eigen", "libpng", "libjpeg", "yaml_cpp", "compiler"}) {
     EXPECT_TRUE(v.contains(key)) << key;
   }
   EXPECT_FALSE(v["mujoco"].get<std::string>().empty());
