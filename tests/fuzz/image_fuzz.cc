@@ -1,5 +1,5 @@
 // libFuzzer harness for the image loaders (scripts/fuzz, docs/reliability.md): the bytes are
-// written to a temporary file and read with ReadGrayImage (any PNG/PGM/JPEG OpenCV decodes) and
+// written to a temporary file and read with ReadGrayImage (PNG, JPEG or Netpbm) and
 // ReadTexturePng (PNG only). Each must return an image or throw pmvs::InputError.
 #include <unistd.h>
 
@@ -24,8 +24,8 @@ const std::string& TempPath() {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  // OpenCV refuses images above its pixel limits itself, but a 10^8-pixel header would still
-  // take seconds to allocate: keep the inputs (and so the decoded sizes) small.
+  // The decoders refuse images above 2^30 pixels (io/decoded_image.h), but a 10^8-pixel header
+  // would still take seconds to allocate: keep the inputs (and so the decoded sizes) small.
   if (size > 64 * 1024) return 0;
   const std::string& path = TempPath();
   std::FILE* f = std::fopen(path.c_str(), "wb");
