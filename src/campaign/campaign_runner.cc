@@ -140,17 +140,29 @@ void PrepareFolder(const CampaignConfig& c, const CampaignOptions& opt, Plan* p)
                        std::to_string(r.run_id) + " (a row of another campaign?)");
     }
     const auto [seen, first] = done_ids.emplace(r.run_id, &r);
-    if (first) {
-      p->kept.push_back(r);
-    } else if (seen->second->cells != r.cells) {
+    if (!first && seen->second->cells != r.cells) {
       throw InputError(row + " is there twice, with different results");
+    }
+  }
+  // A row is kept only with its run's complete summary.json that records the same outcome; the
+  // other runs run again (docs/campaigns.md).
+  std::set<int> again;
+  for (const auto& [id, r] : done_ids) {
+    const auto spec = std::find_if(p->all.begin(), p->all.end(),
+                                   [&](const RunSpec& s) { return s.run_id == id; });
+    const std::string why = RowDisagreement(c, p->dir, *spec, *r);
+    if (why.empty()) {
+      p->kept.push_back(*r);
+    } else {
+      again.insert(id);
+      Say(opt, "pmvs campaign: run " + std::to_string(id) + " runs again: " + why);
     }
   }
   WriteJsonAtomic(p->meta, desc);
   WriteResults(p->results, p->kept);  // header, drops a torn or repeated row
   if (torn) Say(opt, "pmvs campaign: dropped a torn last row of " + p->results);
   for (const RunSpec& r : p->mine) {
-    if (!done_ids.count(r.run_id)) p->pending.push_back(r);
+    if (!done_ids.count(r.run_id) || again.count(r.run_id)) p->pending.push_back(r);
   }
   Say(opt, Format("pmvs campaign %s: shard %s, %zu runs, %zu done, %zu to run with %d jobs",
                   c.name.c_str(), ShardText(opt.shard).c_str(), p->mine.size(), p->kept.size(),

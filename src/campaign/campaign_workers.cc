@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -35,13 +36,16 @@ std::string SelfExe() {
   return p.string();
 }
 
+}  // namespace
+
 std::string RunDirName(int id) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "runs/%06d", id);
   return buf;
 }
 
-// Fills the outcome from the worker's summary.json; false when there is none.
+// Fills the outcome from the worker's summary.json; false when there is none, or it is not a
+// complete summary (not JSON, or a field a row needs is missing).
 bool ReadOutcome(const std::string& run_dir, ResultRow* row) {
   const std::string path = run_dir + "/summary.json";
   std::error_code ec;
@@ -68,6 +72,8 @@ bool ReadOutcome(const std::string& run_dir, ResultRow* row) {
     return false;
   }
 }
+
+namespace {
 
 struct Worker {
   RunSpec spec;
@@ -254,6 +260,38 @@ ResultRow RowFor(const CampaignConfig& c, const RunSpec& r) {
   return row;
 }
 
+std::string RowDisagreement(const CampaignConfig& c, const std::string& dir, const RunSpec& r,
+                            const ResultRow& row) {
+  const std::string run_dir = dir + "/" + RunDirName(r.run_id);
+  if (row.status == "crashed") {
+    ResultRow found;
+    return ReadOutcome(run_dir, &found)
+               ? RunDirName(r.run_id) + "/summary.json says " + found.status + ", not crashed"
+               : "it crashed";
+  }
+  // The cells that come from summary.json alone: status to stop_rule (14 to 21).
+  ResultRow fresh = RowFor(c, r);
+  if (!ReadOutcome(run_dir, &fresh)) {
+    return RunDirName(r.run_id) + "/summary.json is missing or incomplete";
+  }
+  FormatRow(&fresh);
+  if (!std::equal(fresh.cells.begin() + 14, fresh.cells.begin() + 22, row.cells.begin() + 14)) {
+    return RunDirName(r.run_id) + "/summary.json records another outcome (" + fresh.status +
+           ", " + std::to_string(fresh.iterations) + " iterations) than its row";
+  }
+  if (!row.free_camera_status.empty()) {  // its counterfactual re-run on the free camera
+    ResultRow cf;
+    if (!ReadOutcome(run_dir + "/free_camera", &cf)) {
+      return RunDirName(r.run_id) + "/free_camera/summary.json is missing or incomplete";
+    }
+    if (cf.status != row.free_camera_status) {
+      return RunDirName(r.run_id) + "/free_camera/summary.json says " + cf.status + ", not " +
+             row.free_camera_status;
+    }
+  }
+  return "";
+}
+
 PoolResult RunWorkers(const CampaignConfig& c, const CampaignOptions& opt, Plan* p) {
   const std::string exe = opt.run_here ? "" : opt.worker_exe.empty() ? SelfExe() : opt.worker_exe;
   const int fd = OpenOutputFile(p->results, O_APPEND, /*truncate=*/false, "results");
@@ -299,7 +337,6 @@ PoolResult RunWorkers(const CampaignConfig& c, const CampaignOptions& opt, Plan*
     Collect(c, opt, w, fd, p, &pool, &cf);
   }
   ::close(fd);
-  RemoveInterruptHandlers();
   pool.interrupted = InterruptRequested();
   pool.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   return pool;

@@ -116,6 +116,11 @@ TEST_F(Campaign, ResumeAfterTornPartialResults_NoDuplicates) {
   }();
   std::ofstream(d + "/results.csv") << lines[0] << "\n" << lines[1] << "\n" << lines[4] << "\n"
                                     << lines[2].substr(0, 20);
+  // A row is kept only with its run's summary.json.
+  for (const char* run : {"/runs/000000", "/runs/000003"}) {
+    fs::create_directories(d + run);
+    fs::copy_file(*dir_ + "/single" + run + "/summary.json", d + run + "/summary.json");
+  }
   // Without --resume a used folder is refused.
   EXPECT_EQ(Sh(kPmvs + " campaign " + *yaml_ + " --out " + d + " --quiet > /dev/null 2>&1"), 2);
   ASSERT_EQ(Sh(kPmvs + " campaign " + *yaml_ + " --out " + d + " --resume --jobs 2 --no-plot > " +
@@ -131,6 +136,65 @@ TEST_F(Campaign, ResumeAfterTornPartialResults_NoDuplicates) {
             0);
   EXPECT_NE(test::Slurp(*dir_ + "/resume2.txt").find("6 done, 0 to run"), std::string::npos);
   EXPECT_EQ(Rows(d), Rows(*dir_ + "/single"));
+}
+
+// --resume keeps a row only with its run's complete summary.json recording the same outcome
+// (docs/campaigns.md): a run whose summary.json is gone or cut short, a `crashed` row whose
+// summary.json says otherwise, and a row whose iterations its summary.json contradicts run again,
+// and the rows then equal those of the uninterrupted campaign; the other runs are not touched.
+TEST_F(Campaign, ResumeRerunsRunsWithoutACompleteSummary) {
+  ASSERT_EQ(single_rc_, 0);
+  const std::string d = *dir_ + "/summaries";
+  fs::copy(*dir_ + "/single", d, fs::copy_options::recursive);
+  std::vector<std::string> lines;
+  {
+    std::istringstream in(test::Slurp(d + "/results.csv"));
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+  }
+  ASSERT_EQ(lines.size(), 7u);
+  const auto with_cell = [](std::string line, int index, const std::string& value) {
+    std::size_t at = 0;
+    for (int i = 0; i < index; ++i) at = line.find(',', at) + 1;
+    return line.replace(at, line.find(',', at) - at, value);
+  };
+  fs::remove(d + "/runs/000001/summary.json");
+  const std::string s4 = test::Slurp(d + "/runs/000004/summary.json");
+  std::ofstream(d + "/runs/000004/summary.json", std::ios::trunc) << s4.substr(0, s4.size() / 2);
+  // Run 2 as a crashed row (status, success, final errors, causes), its summary.json in place.
+  std::string crashed = lines[3];
+  for (const auto& [cell, value] : std::vector<std::pair<int, std::string>>{
+           {14, "crashed"}, {15, "0"}, {16, "nan"}, {17, "nan"}, {18, "nan"},
+           {22, "crashed"}, {23, "crashed"}}) {
+    crashed = with_cell(crashed, cell, value);
+  }
+  {
+    std::ofstream out(d + "/results.csv", std::ios::trunc);
+    out << lines[0] << "\n" << lines[1] << "\n" << lines[2] << "\n" << crashed << "\n"
+        << lines[4] << "\n" << lines[5] << "\n" << with_cell(lines[6], 19, "7") << "\n";
+  }
+  const auto kept_time = fs::last_write_time(d + "/runs/000000/summary.json");
+  const auto kept_time3 = fs::last_write_time(d + "/runs/000003/summary.json");
+  ASSERT_EQ(Sh(kPmvs + " campaign " + *yaml_ + " --out " + d + " --resume --jobs 2 --no-plot > " +
+               d + ".txt 2>&1"),
+            0)
+      << test::Slurp(d + ".txt");
+  const std::string said = test::Slurp(d + ".txt");
+  EXPECT_NE(said.find("6 runs, 2 done, 4 to run"), std::string::npos) << said;
+  EXPECT_NE(said.find("run 1 runs again: runs/000001/summary.json is missing or incomplete"),
+            std::string::npos)
+      << said;
+  EXPECT_NE(said.find("run 4 runs again: runs/000004/summary.json is missing or incomplete"),
+            std::string::npos)
+      << said;
+  EXPECT_NE(said.find("run 2 runs again: runs/000002/summary.json says "), std::string::npos)
+      << said;
+  EXPECT_NE(said.find("run 5 runs again: runs/000005/summary.json records another outcome"),
+            std::string::npos)
+      << said;
+  EXPECT_EQ(Rows(d), Rows(*dir_ + "/single"));
+  EXPECT_EQ(test::Slurp(d + "/results.csv").find("crashed"), std::string::npos);
+  EXPECT_EQ(fs::last_write_time(d + "/runs/000000/summary.json"), kept_time) << "run 0 ran again";
+  EXPECT_EQ(fs::last_write_time(d + "/runs/000003/summary.json"), kept_time3) << "run 3 ran again";
 }
 
 // --resume trusts only its own campaign (docs/reliability.md, "Campaigns"): without campaign.json,
