@@ -6,11 +6,24 @@ include(GoogleTest)
 # tests/unit/*_test.cc: simulator, scenarios, io, CLI without rendering, label "unit".
 # tests/gl/*_test.cc: need an off-screen GL context (MuJoCo rendering), label "gl".
 # tests/viSP/*_test.cc: compare against ViSP 3.5, label "unit;visp".
+# The tests of hostile inputs, output folders, signals and the environment (docs/reliability.md)
+# also get label "reliability", and each runs under tests/support/stray_writes.sh: in a mount
+# namespace of its own with /tmp and HOME empty, failing if it leaves anything there outside its
+# TMPDIR (docs/reliability.md, "The suite's own writes").
+set(PMVS_RELIABILITY_TESTS bad_inputs_test planted_links_test output_safety_test closed_pipe_test
+  interrupt_test output_safety_run_test texture_path_test hostile_environment_test)
 function(pmvs_add_tests dir labels libs needs_cli)
   file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cc)
   foreach(src ${_tests})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cc)
+    set(_test_labels "${labels}")
+    if(name IN_LIST PMVS_RELIABILITY_TESTS)
+      string(APPEND _test_labels ";reliability")
+      # gtest_discover_tests runs the test, and lists it, through the emulator.
+      set_target_properties(${name} PROPERTIES CROSSCOMPILING_EMULATOR
+        "${CMAKE_CURRENT_SOURCE_DIR}/support/stray_writes.sh;${PROJECT_SOURCE_DIR}")
+    endif()
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
     target_link_libraries(${name} PRIVATE ${libs} GTest::gtest GTest::gtest_main)
     # The heavy computing is in the libraries (-O3); tests compile faster at -O1 (CI on 2 cores).
@@ -26,7 +39,7 @@ function(pmvs_add_tests dir labels libs needs_cli)
     # skipped, not passed.
     set(_labels_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
     file(WRITE ${_labels_file}
-      "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${labels}\"\n    SKIP_REGULAR_EXPRESSION \"\\\\[  SKIPPED \\\\]\")\nendif()\n")
+      "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${_test_labels}\"\n    SKIP_REGULAR_EXPRESSION \"\\\\[  SKIPPED \\\\]\")\nendif()\n")
     set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${_labels_file})
   endforeach()
 endfunction()
@@ -68,6 +81,13 @@ if(VISP_FOUND)
 else()
   message(WARNING "ViSP not found: the ViSP reference tests are not built")
 endif()
+
+# The check that the reliability tests run under can fail (tests/support/stray_writes.sh).
+add_test(NAME reliability.stray_write_check
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/support/stray_writes_test.sh
+    ${CMAKE_CURRENT_SOURCE_DIR}/support/stray_writes.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(reliability.stray_write_check PROPERTIES LABELS "unit;reliability"
+  SKIP_RETURN_CODE 77)
 
 # The AVX kernel objects export their kernel tables only (src/moments/moment_kernels.h).
 add_test(NAME moments.kernel_symbols
