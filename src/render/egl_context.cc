@@ -166,6 +166,17 @@ class EglContext : public GlContext {
     if (get) get(0x0D33, &size);  // GL_MAX_TEXTURE_SIZE
     return size;
   }
+  unsigned TakeError() override {
+    using GetError = unsigned (*)();
+    auto get = reinterpret_cast<GetError>(egl_.GetProcAddress("glGetError"));
+    unsigned first = 0;
+    for (int i = 0; get && i < 64; ++i) {  // at most one flag per error kind; 64 is plenty
+      const unsigned e = get();
+      if (e == 0) break;  // GL_NO_ERROR
+      if (first == 0) first = e;
+    }
+    return first;
+  }
 
  private:
   const Egl& egl_;

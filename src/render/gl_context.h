@@ -25,6 +25,9 @@ class GlContext {
   // GL_MAX_TEXTURE_SIZE: the largest width or height of a texture this context uploads (0 when
   // it cannot be read). The context must be current.
   virtual int MaxTextureSize() const = 0;
+  // glGetError until it says GL_NO_ERROR: the first error recorded since the last call, or 0.
+  // The context must be current.
+  virtual unsigned TakeError() = 0;
 };
 
 // Creates the context and makes it current. width x height is the size of the default framebuffer

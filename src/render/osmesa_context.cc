@@ -48,6 +48,17 @@ class OsmesaContext : public GlContext {
     if (get) get(GL_MAX_TEXTURE_SIZE, &size);
     return size;
   }
+  unsigned TakeError() override {
+    using GetError = GLenum (*)();
+    auto get = reinterpret_cast<GetError>(OSMesaGetProcAddress("glGetError"));
+    GLenum first = GL_NO_ERROR;
+    for (int i = 0; get && i < 64; ++i) {  // at most one flag per error kind; 64 is plenty
+      const GLenum e = get();
+      if (e == GL_NO_ERROR) break;
+      if (first == GL_NO_ERROR) first = e;
+    }
+    return first;
+  }
 
  private:
   OSMesaContext ctx_ = nullptr;

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <mutex>
 #include <optional>
 
 #include "core/error.h"
+#include "robot/mujoco_handlers.h"
 
 namespace pmvs {
 
@@ -36,7 +38,35 @@ void BindBackendOnce(GlBackend backend) {
   }
 }
 
+std::string TextureName(const mjModel* m, int texid) {
+  const char* name = mj_id2name(m, mjOBJ_TEXTURE, texid);
+  return name ? name : std::to_string(texid);
+}
+
+std::string GlErrorText(unsigned e) {
+  const char* name = e == 0x500 ? "GL_INVALID_ENUM"
+                     : e == 0x501 ? "GL_INVALID_VALUE"
+                     : e == 0x502 ? "GL_INVALID_OPERATION"
+                     : e == 0x505 ? "GL_OUT_OF_MEMORY"
+                     : e == 0x506 ? "GL_INVALID_FRAMEBUFFER_OPERATION"
+                                  : "an OpenGL error";
+  char code[16];
+  std::snprintf(code, sizeof code, "0x%x", e);
+  return std::string(name) + " (" + code + ")";
+}
+
 }  // namespace
+
+void Renderer::UploadChecked(int texid) {
+  gl_->TakeError();  // what an earlier call left is not this upload's
+  mjr_uploadTexture(model_, &con_, texid);
+  if (const unsigned e = gl_->TakeError()) {
+    const mjModel* m = model_;
+    throw SetupError("texture " + TextureName(m, texid) + " (" + std::to_string(m->tex_width[texid]) +
+                     "x" + std::to_string(m->tex_height[texid]) + " pixels) did not upload to " +
+                     GlBackendName(options_.backend) + ": " + GlErrorText(e));
+  }
+}
 
 Renderer::Renderer(mjModel* m, const RenderOptions& options) : model_(m), options_(options) {
   if (options.width <= 0 || options.height <= 0) throw InputError("render size must be positive");
@@ -49,8 +79,7 @@ Renderer::Renderer(mjModel* m, const RenderOptions& options) : model_(m), option
     const int w = m->tex_width[i];
     const int h = m->tex_type[i] == mjTEXTURE_2D ? m->tex_height[i] : w;  // cube: square faces
     if (w > limit || h > limit) {
-      const char* name = mj_id2name(m, mjOBJ_TEXTURE, i);
-      throw InputError(std::string("texture ") + (name ? name : std::to_string(i).c_str()) +
+      throw InputError("texture " + TextureName(m, i) +
                        " is " + std::to_string(w) + "x" + std::to_string(m->tex_height[i]) +
                        " pixels, larger than this GL's limit of " + std::to_string(limit) +
                        " (GL_MAX_TEXTURE_SIZE of " + GlBackendName(options.backend) + ")");
@@ -64,7 +93,24 @@ Renderer::Renderer(mjModel* m, const RenderOptions& options) : model_(m), option
   mjv_defaultOption(&opt_);
   mjr_defaultContext(&con_);
   mjv_makeScene(m, &scn_, 2000);
-  mjr_makeContext(m, &con_, mjFONTSCALE_100);
+  {
+    // mjr_makeContext uploads every texture and reads glGetError itself: an error there is only
+    // its warning "OpenGL error ... in or before mjr_makeContext". Then each texture is uploaded
+    // again, checked, and the one GL refuses is a SetupError naming it (docs/reliability.md).
+    const ScopedMujocoHandlers handlers;
+    const MujocoWarningCapture capture;
+    gl_->TakeError();
+    mjr_makeContext(m, &con_, mjFONTSCALE_100);
+    bool gl_error = gl_->TakeError() != 0;
+    for (const std::string& w : capture.warnings()) gl_error |= w.rfind("OpenGL error", 0) == 0;
+    try {
+      for (int i = 0; gl_error && i < m->ntex; ++i) UploadChecked(i);
+    } catch (...) {
+      mjr_freeContext(&con_);
+      mjv_freeScene(&scn_);
+      throw;
+    }
+  }
   if (con_.offFBO == 0) {
     throw SetupError(std::string("MuJoCo could not create its offscreen buffer on ") +
                      GlBackendName(options.backend) + "; use --gl " +
@@ -84,7 +130,7 @@ Renderer::~Renderer() {
 
 void Renderer::UploadTexture(int texid) {
   gl_->MakeCurrent();
-  mjr_uploadTexture(model_, &con_, texid);
+  UploadChecked(texid);
 }
 
 void Renderer::RenderRaw(const mjData* d, int camera_id, unsigned char* rgb, float* depth) {

@@ -49,6 +49,7 @@ class Renderer {
   const GlContext& gl() const { return *gl_; }
   mjvOption& option() { return opt_; }
   // Re-uploads texture texid from m->tex_rgb after it was edited (perturbations.static_occlusion).
+  // A GL error in the upload throws SetupError naming the texture.
   void UploadTexture(int texid);
 
   // Called after mjv_updateScene on every render: may append decorative geoms (markers in tests
@@ -60,6 +61,7 @@ class Renderer {
   void RenderRaw(const mjData* d, int camera_id, unsigned char* rgb, float* depth);
 
  private:
+  void UploadChecked(int texid);  // mjr_uploadTexture, then glGetError
   mjModel* model_;
   RenderOptions options_;
   std::unique_ptr<GlContext> gl_;

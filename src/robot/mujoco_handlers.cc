@@ -14,12 +14,15 @@ int g_scopes = 0;
 void (*g_saved_error)(const char*) = nullptr;
 void (*g_saved_warning)(const char*) = nullptr;
 
+thread_local std::vector<std::string>* g_capture = nullptr;  // MujocoWarningCapture's
+
 void OnMujocoError(const char* msg) { throw MujocoError(msg ? msg : ""); }
 
 void OnMujocoWarning(const char* msg) {
   std::string line = msg ? msg : "";
   for (char& c : line) if (c == '\n' || c == '\r') c = ' ';
   std::fprintf(stderr, "pmvs: MuJoCo warning: %s\n", line.c_str());
+  if (g_capture) g_capture->push_back(line);
 }
 
 }  // namespace
@@ -41,5 +44,8 @@ ScopedMujocoHandlers::~ScopedMujocoHandlers() {
     mju_user_warning = g_saved_warning;
   }
 }
+
+MujocoWarningCapture::MujocoWarningCapture() : outer_(g_capture) { g_capture = &warnings_; }
+MujocoWarningCapture::~MujocoWarningCapture() { g_capture = outer_; }
 
 }  // namespace pmvs

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <memory>
 
@@ -46,6 +47,46 @@ struct Fixture {
     PlaceCamera(scene.model.get(), scene.data.get(), scene.site_id, pose);
   }
 };
+
+// A GL error while a texture uploads is a SetupError naming the texture, not a MuJoCo warning and
+// a blank target (docs/reliability.md, "Hostile inputs"), both when the renderer is made
+// (mjr_makeContext uploads every texture) and when a texture is uploaded again. Provoked with a
+// negative height set on the compiled model: the size check lets it through, and glTexImage2D
+// refuses it with GL_INVALID_VALUE.
+TEST(RenderScene, AGlErrorInATextureUploadIsASetupErrorNamingIt) {
+  Fixture f;
+  mjModel* m = f.scene.model.get();
+  int tex = -1;
+  for (int i = 0; i < m->ntex; ++i) tex = m->tex_type[i] == mjTEXTURE_2D ? i : tex;
+  ASSERT_GE(tex, 0);
+  const char* name = mj_id2name(m, mjOBJ_TEXTURE, tex);
+  const std::string expected = "texture " + (name ? std::string(name) : std::to_string(tex)) + " (";
+  const int height = m->tex_height[tex];
+  RenderOptions ro;
+  ro.width = 160;
+  ro.height = 120;
+  const auto expect_setup_error = [&](const std::function<void()>& f, const char* what) {
+    try {
+      f();
+      ADD_FAILURE() << what << ": no error";
+    } catch (const SetupError& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find(expected), std::string::npos) << what << ": " << msg;
+      EXPECT_NE(msg.find("GL_INVALID_VALUE (0x501)"), std::string::npos) << what << ": " << msg;
+    }
+  };
+  {
+    Renderer r(m, ro);
+    m->tex_height[tex] = -1;
+    expect_setup_error([&] { r.UploadTexture(tex); }, "UploadTexture");
+    m->tex_height[tex] = height;
+    EXPECT_NO_THROW(r.UploadTexture(tex));
+  }
+  m->tex_height[tex] = -1;
+  expect_setup_error([&] { Renderer r(m, ro); }, "Renderer");
+  m->tex_height[tex] = height;
+  EXPECT_NO_THROW(Renderer(m, ro));
+}
 
 TEST(RenderScene, TextureUpright_BackgroundBlack_DepthMetric) {
   Fixture f;
