@@ -7,7 +7,7 @@
 #include <optional>
 
 #include "core/error.h"
-#include "robot/mujoco_handlers.h"
+#include "core/warning_capture.h"
 
 namespace pmvs {
 
@@ -95,10 +95,11 @@ Renderer::Renderer(mjModel* m, const RenderOptions& options) : model_(m), option
   mjv_makeScene(m, &scn_, 2000);
   {
     // mjr_makeContext uploads every texture and reads glGetError itself: an error there is only
-    // its warning "OpenGL error ... in or before mjr_makeContext". Then each texture is uploaded
-    // again, checked, and the one GL refuses is a SetupError naming it (docs/reliability.md).
-    const ScopedMujocoHandlers handlers;
-    const MujocoWarningCapture capture;
+    // its warning "OpenGL error ... in or before mjr_makeContext", seen here while pmvs's MuJoCo
+    // handlers are installed (robot/mujoco_handlers.h: pmvs's main and the Python module install
+    // them). Then each texture is uploaded again, checked, and the one GL refuses is a
+    // SetupError naming it (docs/reliability.md).
+    const WarningCapture capture;
     gl_->TakeError();
     mjr_makeContext(m, &con_, mjFONTSCALE_100);
     bool gl_error = gl_->TakeError() != 0;

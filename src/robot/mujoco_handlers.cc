@@ -6,6 +6,8 @@
 #include <mutex>
 #include <string>
 
+#include "core/warning_capture.h"
+
 namespace pmvs {
 namespace {
 
@@ -14,15 +16,13 @@ int g_scopes = 0;
 void (*g_saved_error)(const char*) = nullptr;
 void (*g_saved_warning)(const char*) = nullptr;
 
-thread_local std::vector<std::string>* g_capture = nullptr;  // MujocoWarningCapture's
-
 void OnMujocoError(const char* msg) { throw MujocoError(msg ? msg : ""); }
 
 void OnMujocoWarning(const char* msg) {
   std::string line = msg ? msg : "";
   for (char& c : line) if (c == '\n' || c == '\r') c = ' ';
   std::fprintf(stderr, "pmvs: MuJoCo warning: %s\n", line.c_str());
-  if (g_capture) g_capture->push_back(line);
+  WarningCapture::Keep(line);  // for the caller that waits for it (core/warning_capture.h)
 }
 
 }  // namespace
@@ -44,8 +44,5 @@ ScopedMujocoHandlers::~ScopedMujocoHandlers() {
     mju_user_warning = g_saved_warning;
   }
 }
-
-MujocoWarningCapture::MujocoWarningCapture() : outer_(g_capture) { g_capture = &warnings_; }
-MujocoWarningCapture::~MujocoWarningCapture() { g_capture = outer_; }
 
 }  // namespace pmvs

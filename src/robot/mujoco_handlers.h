@@ -10,7 +10,6 @@
 #pragma once
 #include <stdexcept>
 #include <string>
-#include <vector>
 
 namespace pmvs {
 
@@ -30,21 +29,6 @@ class ScopedMujocoHandlers {
   ~ScopedMujocoHandlers();
   ScopedMujocoHandlers(const ScopedMujocoHandlers&) = delete;
   ScopedMujocoHandlers& operator=(const ScopedMujocoHandlers&) = delete;
-};
-
-// While one exists, the MuJoCo warnings raised on this thread are also kept in it (they are still
-// printed). It sees them only while pmvs's handlers are installed (ScopedMujocoHandlers).
-class MujocoWarningCapture {
- public:
-  MujocoWarningCapture();
-  ~MujocoWarningCapture();
-  MujocoWarningCapture(const MujocoWarningCapture&) = delete;
-  MujocoWarningCapture& operator=(const MujocoWarningCapture&) = delete;
-  const std::vector<std::string>& warnings() const { return warnings_; }
-
- private:
-  std::vector<std::string> warnings_;
-  std::vector<std::string>* outer_;
 };
 
 }  // namespace pmvs

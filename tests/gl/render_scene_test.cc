@@ -17,6 +17,7 @@
 #include "render/renderer.h"
 #include "robot/camera_pose.h"
 #include "robot/inverse_kinematics.h"
+#include "robot/mujoco_handlers.h"
 #include "robot/scene_loader.h"
 #include "test_support.h"
 
@@ -54,6 +55,7 @@ struct Fixture {
 // negative height set on the compiled model: the size check lets it through, and glTexImage2D
 // refuses it with GL_INVALID_VALUE.
 TEST(RenderScene, AGlErrorInATextureUploadIsASetupErrorNamingIt) {
+  const ScopedMujocoHandlers handlers;  // as pmvs's main installs them
   Fixture f;
   mjModel* m = f.scene.model.get();
   int tex = -1;
