@@ -6,6 +6,8 @@
 #include <mutex>
 #include <string>
 
+#include "core/warning_capture.h"
+
 namespace pmvs {
 namespace {
 
@@ -20,6 +22,7 @@ void OnMujocoWarning(const char* msg) {
   std::string line = msg ? msg : "";
   for (char& c : line) if (c == '\n' || c == '\r') c = ' ';
   std::fprintf(stderr, "pmvs: MuJoCo warning: %s\n", line.c_str());
+  WarningCapture::Keep(line);  // for the caller that waits for it (core/warning_capture.h)
 }
 
 }  // namespace
