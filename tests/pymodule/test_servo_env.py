@@ -91,7 +91,7 @@ def test_terminal_still_ends_on_truly_terminal_states():
         assert (terminated, info["status"]) == (True, "non_finite")
 
 
-def test_reward_info_and_the_log_against_pmvs_run():
+def test_reward_info_and_the_log_against_pmvs_run(tmp_path):
     # Stepped with the C++ law's twist under the default rules, the env's run is pmvs.run's.
     sets = SMALL + ["servo.max_iterations=80"]
     with pmvs.gym.ServoEnv(None, set=sets, stop_rules="default") as env:
@@ -113,7 +113,7 @@ def test_reward_info_and_the_log_against_pmvs_run():
             if terminated or truncated:
                 break
         log, summary = env.log, env.summary
-    ran = pmvs.run(None, set=sets)
+    ran = pmvs.run(None, out=tmp_path / "run", set=sets)
     for k in log:
         if log[k].dtype.kind == "f":
             assert np.array_equal(log[k], ran.log[k], equal_nan=True), k

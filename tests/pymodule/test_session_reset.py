@@ -54,7 +54,7 @@ WORLDS = [
 
 
 @pytest.mark.parametrize("scenario,extra", WORLDS)
-def test_a_run_after_reset_is_a_fresh_sessions_run_bit_for_bit(scenario, extra):
+def test_a_run_after_reset_is_a_fresh_sessions_run_bit_for_bit(tmp_path, scenario, extra):
     if scenario:
         scenario = os.path.join(ROOT, scenario)
     sets = SMALL + extra
@@ -71,7 +71,8 @@ def test_a_run_after_reset_is_a_fresh_sessions_run_bit_for_bit(scenario, extra):
     for key in ("status", "stop_rule", "iterations", "final_pose_error", "final_feature_error"):
         assert summary[key] == summary_fresh[key], key
     # And pmvs.run's, an independent loop: the same rows.
-    ran = pmvs.run(scenario, set=sets + pose_sets(B) + ["perturbations.sensor.seed=7"])
+    ran = pmvs.run(scenario, out=tmp_path / "run",
+                   set=sets + pose_sets(B) + ["perturbations.sensor.seed=7"])
     same_logs(log, ran.log)
 
 
