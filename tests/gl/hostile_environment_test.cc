@@ -26,6 +26,9 @@
 namespace pmvs {
 namespace {
 
+using test::Lines;
+using test::WaitLines;
+
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
@@ -59,22 +62,6 @@ int Wait(pid_t pid) {
 }
 
 int RunChild(const Child& c, const std::string& log_path) { return Wait(Start(c, log_path)); }
-
-int Lines(const std::string& path) {
-  const std::string t = test::Slurp(path);
-  int n = 0;
-  for (char ch : t) n += ch == '\n';
-  return n;
-}
-
-bool WaitLines(const std::string& path, int lines, std::chrono::seconds limit) {
-  const auto until = std::chrono::steady_clock::now() + limit;
-  while (std::chrono::steady_clock::now() < until) {
-    if (Lines(path) >= lines) return true;
-    std::this_thread::sleep_for(20ms);
-  }
-  return false;
-}
 
 const std::string kPmvs = test::PmvsBinary();
 

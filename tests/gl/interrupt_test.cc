@@ -24,6 +24,9 @@
 namespace pmvs {
 namespace {
 
+using test::Lines;
+using test::WaitLines;
+
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
@@ -57,23 +60,6 @@ int WaitExit(pid_t pid, std::chrono::seconds limit) {
     std::this_thread::sleep_for(20ms);
   }
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
-int Lines(const std::string& path) {
-  const std::string t = test::Slurp(path);
-  int n = 0;
-  for (char c : t) n += c == '\n';
-  return n;
-}
-
-// Waits until `path` has at least `lines` complete lines (the child is running its loop).
-bool WaitLines(const std::string& path, int lines, std::chrono::seconds limit) {
-  const auto until = std::chrono::steady_clock::now() + limit;
-  while (std::chrono::steady_clock::now() < until) {
-    if (Lines(path) >= lines) return true;
-    std::this_thread::sleep_for(20ms);
-  }
-  return false;
 }
 
 class RunSignal : public ::testing::TestWithParam<int> {};

@@ -1,5 +1,6 @@
 // Shared helpers for the tests: paths into the source tree and a scratch directory.
 #pragma once
+#include <chrono>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -14,6 +15,10 @@ std::string ScratchDir(const std::string& tag);
 std::string PmvsBinary();
 // The whole file ("" when it cannot be read).
 std::string Slurp(const std::string& path);
+// The number of complete lines of a file, and a wait (20 ms polls, at most `limit`) until
+// it has at least `lines` of them: a child's log shows that it is running its loop.
+int Lines(const std::string& path);
+bool WaitLines(const std::string& path, int lines, std::chrono::seconds limit);
 // Runs the pmvs executable with args and extra NAME=VALUE environment entries, stdout and stderr
 // to files (the same file when the paths are equal). Returns the exit code, or 128 + the signal.
 int RunPmvs(const std::vector<std::string>& args, const std::vector<std::string>& env,

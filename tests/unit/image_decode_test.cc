@@ -358,7 +358,9 @@ TEST(ImageDecode, NetpbmLikeOpenCv) {
     const std::string path = dir + "/" + name + ".pgm";
     WriteBytes(path, bytes);
     ExpectGrayLikeOpenCv(path, i < 12);
-    if (i >= 12) EXPECT_NE(ErrorOf([&] { ReadGrayImage(path); }), "") << name;
+    if (i >= 12) {
+      EXPECT_NE(ErrorOf([&] { ReadGrayImage(path); }), "") << name;
+    }
   }
 }
 
