@@ -58,18 +58,19 @@ const std::vector<std::pair<std::string, DomPreset>>& PresetNames() {
   return n;
 }
 
-// servo.dom (docs/direct_laws.md, "Reference tuning"). The defaults are the preset pmvs.
+// servo.dom (docs/direct_laws.md, "Reference tunings"). The defaults are the public
+// implementation's: its polarity and the preset 2022_11.
 struct DomParams {
-  DomPreset preset = DomPreset::kPmvs;
-  DomPolarity polarity = DomPolarity::kDirect;
+  DomPreset preset = DomPreset::k2022_11;
+  DomPolarity polarity = DomPolarity::kInverted;
   DomFamily family = DomFamily::kHahn;
   int order_min = 4;
   int order_max = 8;
-  int order_cap = 20;           // the most that stalls can raise order_max to
+  int order_cap = 24;           // the most that stalls can raise order_max to
   double order_epsilon = 5e-4;  // eps: the mean squared error (on [0, 1]) of the top order
   double stall_ratio = 0.1;
   double order_growth = 1.2;
-  DomSchedule order_schedule = DomSchedule::kRational;
+  DomSchedule order_schedule = DomSchedule::kExponential;
   int border_px = 10;
   double gain = 0.5;  // the law's lambda (the paper's; servo.gain is not used)
   double tolerance = 2e-5;     // converged when the RMS intensity error (on [0, 1]) is below

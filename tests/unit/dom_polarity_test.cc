@@ -132,7 +132,7 @@ TEST(DomPolarity, InvertedPlacesTheParametersFromOneMinusI) {
   const double want[4] = {x.xc * x.t, (1 - x.xc) * x.t, y.xc * y.t, (1 - y.xc) * y.t};
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(hi.s(i + 1), want[i], 1e-6 * want[i]) << i;
 
-  const ServoCommand hd = Law({"servo.dom.family=hahn"}).Step(kCurrent);
+  const ServoCommand hd = Law({"servo.dom.family=hahn", "servo.dom.polarity=direct"}).Step(kCurrent);
   ASSERT_EQ(hd.status, LawStatus::kOk) << hd.message;
   const double inv_x = hi.s(1) + hi.s(2), inv_y = hi.s(3) + hi.s(4);
   const double dir_x = hd.s(1) + hd.s(2), dir_y = hd.s(3) + hd.s(4);
@@ -154,7 +154,7 @@ TEST(DomPolarity, InvertedPlacesTheParametersFromOneMinusI) {
 }
 
 TEST(DomPolarity, TchebichefTwistIsTheSameInBothPolarities) {
-  Law direct({"servo.dom.family=tchebichef"});
+  Law direct({"servo.dom.family=tchebichef", "servo.dom.polarity=direct"});
   Law inverted({"servo.dom.family=tchebichef", "servo.dom.polarity=inverted"});
   // Frames along a path toward the goal, so that the order and the stall growth move too.
   for (int i = 0; i < 6; ++i) {
@@ -181,13 +181,19 @@ TEST(DomPreset, APresetSetsItsKeysAndKeysBesideItOverride) {
     all.insert(all.end(), sets.begin(), sets.end());
     return ToJson(LoadDefaultScenario(all))["servo"]["dom"];
   };
-  const auto pmvs = dom({});
-  EXPECT_EQ(pmvs["preset"], "pmvs");
-  EXPECT_EQ(pmvs["polarity"], "direct");
+  // The defaults: the public implementation's polarity and its parameters of 2022-11.
+  const auto def = dom({});
+  EXPECT_EQ(def["preset"], "2022_11");
+  EXPECT_EQ(def["polarity"], "inverted");
+  EXPECT_EQ(def["order_schedule"], "exponential");
+  EXPECT_EQ(def["order_min"], 4);
+  EXPECT_EQ(def["order_max"], 8);
+  EXPECT_EQ(def["order_cap"], 24);
+  EXPECT_EQ(def["gain"], 0.5);
+  const auto pmvs = dom({"servo.dom.preset=pmvs"});
   EXPECT_EQ(pmvs["order_schedule"], "rational");
-  EXPECT_EQ(pmvs["order_min"], 4);
-  EXPECT_EQ(pmvs["order_max"], 8);
-  EXPECT_EQ(pmvs["gain"], 0.5);
+  EXPECT_EQ(pmvs["order_cap"], 20);
+  EXPECT_EQ(pmvs["polarity"], "inverted");  // not a preset key
   const auto head = dom({"servo.dom.preset=head"});
   EXPECT_EQ(head["order_min"], 6);
   EXPECT_EQ(head["order_max"], 16);
