@@ -199,11 +199,12 @@ void PlaneRaster::Render(const Eigen::Isometry3d& c_T_o, const Intrinsics& k,
                          const PlaneRasterOptions& opt, GrayImage* image,
                          DepthImage* depth) const {
   if (opt.width < 1 || opt.height < 1) throw InputError("plane raster: empty image size");
-  image->resize(opt.height, opt.width);
   const RasterKernels& kernels = KernelsFor(opt.simd ? *opt.simd : ActiveSimdPath());
   const raster_kernels::RasterRowFn row_fn = kernels.row;
   const int threads = std::clamp(opt.threads, 1, opt.height);
-  if (threads == 1) {
+  if (image != nullptr) image->resize(opt.height, opt.width);
+  if (image == nullptr) {
+  } else if (threads == 1) {
     RenderRows(c_T_o, k, opt, row_fn, 0, opt.height, image);
   } else {
     std::vector<std::thread> pool;

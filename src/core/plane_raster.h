@@ -36,7 +36,7 @@ class PlaneRaster {
   PlaneRaster(const GrayImage& texture, double texture_width_m, float background = 0);
 
   // The plane seen from c_T_o (target frame as in core/plane_warp.h) into *image (resized to
-  // opt.height x opt.width). depth, when not null: the depth Z (metres along the optical axis) of
+  // opt.height x opt.width; not rendered when null). depth, when not null: the depth Z (metres along the optical axis) of
   // the plane at each pixel centre, 0 where the ray misses it.
   void Render(const Eigen::Isometry3d& c_T_o, const Intrinsics& k, const PlaneRasterOptions& opt,
               GrayImage* image, DepthImage* depth = nullptr) const;

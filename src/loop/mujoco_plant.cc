@@ -76,6 +76,9 @@ class MujocoPlant : public ServoPlant {
     w_->PlaceCamera(world_T_camera);
   }
   GrayImage RenderGray() override { return w_->RenderGray(); }
+  void RenderGrayDepth(GrayImage* gray, DepthImage* depth) override {
+    w_->renderer->RenderGrayDepth(w_->d(), w_->scene.camera_id, gray, depth);
+  }
   RgbImage RenderRgb() override { return w_->renderer->RenderRgb(w_->d(), w_->scene.camera_id); }
   FrameMotion Move(const Vector6d& v_c, double dt) override { return w_->robot->Move(v_c, dt); }
   double Speed() const override { return w_->robot->Speed(); }

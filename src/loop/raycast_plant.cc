@@ -47,6 +47,14 @@ class RaycastPlant : public ServoPlant {
     raster_.Render(TargetInCamera(), k_, raster_opt_, &image);
     return image;
   }
+  void RenderGrayDepth(GrayImage* gray, DepthImage* depth) override {
+    if (reference_) {
+      *gray = WarpPlane(texture_, texture_width_, TargetInCamera(), k_, opt_);
+      raster_.Render(TargetInCamera(), k_, raster_opt_, nullptr, depth);
+      return;
+    }
+    raster_.Render(TargetInCamera(), k_, raster_opt_, gray, depth);
+  }
   RgbImage RenderRgb() override {
     const GrayImage g = RenderGray();
     RgbImage rgb;

@@ -41,6 +41,11 @@ class ServoPlant {
   // gray image on three channels).
   virtual GrayImage RenderGray() = 0;
   virtual RgbImage RenderRgb() = 0;
+  // The camera image and, from the same render, its metric depth (docs/architecture.md, "Depth"):
+  // Z in metres along the optical axis at each pixel centre, 0 where nothing is seen (the MuJoCo
+  // plants: MuJoCo's depth buffer converted with the model's znear and zfar, the far plane
+  // reading 0; the ray-cast plant: the plane's analytic depth). *gray is what RenderGray gives.
+  virtual void RenderGrayDepth(GrayImage* gray, DepthImage* depth) = 0;
   // Holds the camera twist v_c for one frame of dt seconds and advances the simulated time.
   virtual FrameMotion Move(const Vector6d& v_c, double dt) = 0;
   // The measure of motion the convergence test compares with servo.still_velocity.

@@ -176,7 +176,8 @@ void Renderer::RenderGrayDepth(const mjData* d, int camera_id, GrayImage* gray, 
     }
   }
   if (depth == nullptr) return;
-  // OpenGL depth buffer d in [0,1] -> eye depth: z = 2 n f / (f + n - (2 d - 1)(f - n)).
+  // OpenGL depth buffer d in [0,1] -> eye depth: z = 2 n f / (f + n - (2 d - 1)(f - n)); d = 1,
+  // the cleared far plane, is no return: 0 (servo_plant.h, RenderGrayDepth).
   const double n = model_->vis.map.znear * model_->stat.extent;
   const double f = model_->vis.map.zfar * model_->stat.extent;
   depth->resize(h, w);
@@ -185,7 +186,7 @@ void Renderer::RenderGrayDepth(const mjData* d, int camera_id, GrayImage* gray, 
     float* dst = depth->data() + static_cast<size_t>(v) * w;
     for (int u = 0; u < w; ++u) {
       const double ndc = 2.0 * src[u] - 1.0;
-      dst[u] = static_cast<float>(2.0 * n * f / (f + n - ndc * (f - n)));
+      dst[u] = src[u] >= 1.0f ? 0.0f : static_cast<float>(2.0 * n * f / (f + n - ndc * (f - n)));
     }
   }
 }

@@ -1,0 +1,100 @@
+// Depth from every plant (loop/servo_plant.h, RenderGrayDepth; docs/architecture.md, "Depth"):
+// at three poses, the depth that the MuJoCo plants read from the depth buffer and the one the
+// ray-cast plant computes equal the analytic depth of the target plane, Z = 1 / (A x + B y + C)
+// (eq. 11 with the plane of the true pose), at every pixel whose centre sees the target; and the
+// gray image that comes with it is the plant's RenderGray.
+#include <cmath>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "core/plane_warp.h"
+#include "loop/servo_plant.h"
+#include "scenario/scenario.h"
+#include "scenario/scenario_poses.h"
+
+namespace pmvs {
+namespace {
+
+struct View {
+  const char* name;
+  const char* translation;  // initial.translation_m
+  const char* rotation;     // initial.rotation_deg
+};
+
+// The target's half extents in its own frame (scenarios/README.md: the texture's width is
+// target.size_m, its height follows the aspect ratio: textures/natural.png is square).
+constexpr double kHalfWidth = 0.2, kHalfHeight = 0.2;
+
+TEST(PlantDepth, EveryPlantsDepthIsThePlanesAnalyticDepthWhereTheTargetIsSeen) {
+  const View views[] = {
+      {"desired", "[0,0,0]", "[0,0,0]"},
+      {"tilted", "[0.03,-0.02,0.1]", "[8,-6,20]"},
+      {"near", "[0.01,-0.02,-0.3]", "[12,-10,-40]"},
+  };
+  for (const char* model : {"free_camera", "gantry", "raycast"}) {
+    for (const View& view : views) {
+      const Scenario sc = LoadDefaultScenario(
+          {"camera.width=160", "camera.height=120", "texture=textures/natural.png",
+           std::string("robot.model=") + model,
+           std::string("initial.translation_m=") + view.translation,
+           std::string("initial.rotation_deg=") + view.rotation});
+      std::unique_ptr<ServoPlant> p = MakeServoPlant(sc);
+      p->PlaceCamera(p->world_T_target() * InitialTargetPose(sc).inverse());
+      GrayImage gray;
+      DepthImage depth;
+      p->RenderGrayDepth(&gray, &depth);
+      ASSERT_EQ(depth.rows(), 120);
+      ASSERT_EQ(depth.cols(), 160);
+      const GrayImage alone = p->RenderGray();
+      EXPECT_EQ((gray - alone).abs().maxCoeff(), 0.0f) << model << " " << view.name;
+
+      const Eigen::Isometry3d c_T_o = p->TargetInCamera(), o_T_c = c_T_o.inverse();
+      const Plane plane = PlaneFromPose(c_T_o);
+      const Intrinsics& k = p->intrinsics();
+      // A pixel counts when its centre's ray meets the target at least 2 pixel footprints inside
+      // its edge: the depth buffer is sampled at pixel centres, but the edge pixels' rasterised
+      // coverage differs with the GL's rounding.
+      double worst = 0;
+      int seen = 0;
+      for (int v = 0; v < depth.rows(); ++v) {
+        for (int u = 0; u < depth.cols(); ++u) {
+          const double x = k.x(u), y = k.y(v), zi = plane.InverseDepth(x, y);
+          if (!(zi > 0)) continue;
+          const double Z = 1 / zi;
+          const Eigen::Vector3d o = o_T_c * Eigen::Vector3d(x * Z, y * Z, Z);
+          const double margin = 2 * Z / k.fx;
+          if (std::abs(o.x()) > kHalfWidth - margin || std::abs(o.y()) > kHalfHeight - margin)
+            continue;
+          ++seen;
+          worst = std::max(worst, std::abs(depth(v, u) - Z) / Z);
+        }
+      }
+      std::printf("[depth] %-11s %-7s: %d target pixels, max |Z - Z_plane| / Z = %.2e\n", model,
+                  view.name, seen, worst);
+      EXPECT_GT(seen, 2000) << model << " " << view.name;
+      EXPECT_LT(worst, 1e-4) << model << " " << view.name;
+    }
+  }
+}
+
+TEST(PlantDepth, TheMujocoPlantsReadNothingSeenAsZero) {
+  // Looking up from below the floor at a grazing angle leaves sky in the view: the far plane.
+  const Scenario sc = LoadDefaultScenario({"camera.width=160", "camera.height=120",
+                                           "robot.model=free_camera",
+                                           "initial.rotation_deg=[-80,0,0]"});
+  std::unique_ptr<ServoPlant> p = MakeServoPlant(sc);
+  p->PlaceCamera(p->world_T_target() * InitialTargetPose(sc).inverse());
+  GrayImage gray;
+  DepthImage depth;
+  p->RenderGrayDepth(&gray, &depth);
+  const int none = (depth.array() == 0.0f).count();
+  std::printf("[depth] grazing free camera: %d of %ld pixels without a return\n", none,
+              static_cast<long>(depth.size()));
+  EXPECT_GT(none, 0);
+  EXPECT_TRUE(((depth.array() == 0.0f) || (depth.array() > 0.0f)).all());
+  EXPECT_TRUE(depth.allFinite());
+}
+
+}  // namespace
+}  // namespace pmvs
