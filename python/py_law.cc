@@ -76,8 +76,9 @@ class PythonLaw : public ServoLaw {
     obj_ = py::object();
   }
 
-  void Teach(const GrayImage& desired, const Intrinsics& k, const Plane& plane) override {
+  void Teach(const GrayImage& desired, const Intrinsics& k, const TaughtDepth& depth) override {
     if (!error_.empty()) return;
+    const Plane& plane = depth.plane;
     py::gil_scoped_acquire gil;
     try {
       obj_.attr("teach")(ToUnitArray(desired), k, py::make_tuple(plane.A, plane.B, plane.C));

@@ -144,11 +144,14 @@ class DomLaw : public ServoLaw {
       : config_(c), p_(c.law_params.Get<DomParams>()), mask_(DofMask(c.dof)),
         family_(p_.family) {}
 
-  void Teach(const GrayImage& desired, const Intrinsics& k, const Plane& plane) override {
+  DepthNeeds DepthNeeded() const override { return DepthNeedsOf(config_.depth); }
+
+  void Teach(const GrayImage& desired, const Intrinsics& k, const TaughtDepth& depth) override {
     desired_ = desired;
     if (inverted()) desired_features_ = 255.0f - desired;
     k_ = k;
-    plane_ = plane;
+    plane_ = depth.plane;
+    if (depth.map) desired_depth_ = *depth.map;
     grid_ = MakeDomGrid(desired.cols(), desired.rows(), p_.border_px);
     stats_star_ = ComputeDomImageStats(features_star(), grid_);
     m00_star_ = CompareImages(desired, desired, p_.border_px, k).m00;
@@ -197,11 +200,21 @@ class DomLaw : public ServoLaw {
         ProjectDom(image, f.k, need_current_L ? Truncated(basis, order + 2) : Truncated(basis, order),
                    need_current_L);
     const Eigen::VectorXd e = DomMoments(cur, order) - DomMoments(star, order);
+    // With servo.depth: plane the closed sums on the plane; else L_I with each pixel's depth
+    // summed against the basis (features/orthogonal_moments.h, DomInteractionPerPixel).
+    const DepthImage* desired_map = desired_depth_.size() ? &desired_depth_ : nullptr;
+    const bool plane = config_.depth == DepthMode::kPlane;
     Eigen::MatrixXd L;
-    if (mode != Interaction::kCurrent) L = DomInteraction(star, basis, k_, plane_, order);
-    if (need_current_L) {  // the paper measures depth (RGB-D): here the simulator's plane
-      const Plane plane = f.true_plane ? *f.true_plane : plane_;
-      const Eigen::MatrixXd Lc = DomInteraction(cur, basis, f.k, plane, order);
+    if (mode != Interaction::kCurrent) {
+      L = plane ? DomInteraction(star, basis, k_, plane_, order)
+                : DomInteractionPerPixel(features_star(), k_, basis,
+                                         DesiredImageDepth(config_.depth, plane_, desired_map, &f),
+                                         order);
+    }
+    if (need_current_L) {  // the paper measures depth (RGB-D): servo.depth current or mean
+      const InverseDepth zi = CurrentImageDepth(config_.depth, plane_, desired_map, f);
+      const Eigen::MatrixXd Lc = plane ? DomInteraction(cur, basis, f.k, zi.plane(), order)
+                                       : DomInteractionPerPixel(image, f.k, basis, zi, order);
       L = mode == Interaction::kCurrent ? Lc : 0.5 * (L + Lc);
     }
     out.s = Logged(order, qx, qy);
@@ -290,6 +303,7 @@ class DomLaw : public ServoLaw {
   GrayImage desired_features_;  // 255 - desired_ with polarity inverted
   Intrinsics k_;
   Plane plane_;
+  DepthImage desired_depth_;  // servo.depth desired or mean
   DomGrid grid_;
   DomImageStats stats_star_;
   double m00_star_ = 0;

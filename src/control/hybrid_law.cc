@@ -33,10 +33,14 @@ class HybridLaw : public ServoLaw {
     if (p_.switch_image_error > 0) probe_ = MakeLuminanceLaw(c);
   }
 
-  void Teach(const GrayImage& desired, const Intrinsics& k, const Plane& plane) override {
-    moments_->Teach(desired, k, plane);
-    luminance_->Teach(desired, k, plane);
-    if (probe_) probe_->Teach(desired, k, plane);
+  void Teach(const GrayImage& desired, const Intrinsics& k, const TaughtDepth& depth) override {
+    moments_->Teach(desired, k, depth);
+    luminance_->Teach(desired, k, depth);
+    if (probe_) probe_->Teach(desired, k, depth);
+  }
+  DepthNeeds DepthNeeded() const override {
+    const DepthNeeds a = moments_->DepthNeeded(), b = luminance_->DepthNeeded();
+    return {a.at_teach || b.at_teach, a.per_frame || b.per_frame};
   }
 
   // The moments phase's L; the luminance phase logs the moment features but steps on the image.

@@ -52,26 +52,45 @@ void Fields(FieldVisitor& v, LuminanceParams& c) {
 class LuminanceLaw : public ServoLaw {
  public:
   explicit LuminanceLaw(const ServoConfig& c);
-  void Teach(const GrayImage& desired, const Intrinsics& k, const Plane& plane) override;
+  void Teach(const GrayImage& desired, const Intrinsics& k, const TaughtDepth& depth) override;
   ServoCommand Step(const ServoFrame& f) override;
   std::vector<std::string> FeatureNames() const override { return {}; }
+  DepthNeeds DepthNeeded() const override { return DepthNeedsOf(config_.depth); }
 
  private:
+  // L at the desired image with the depth of servo.depth (servo_law.h, DesiredImageDepth).
+  void DesiredJacobian(const ServoFrame* f);
+
   ServoConfig config_;
   LuminanceParams p_;
   std::array<bool, 6> mask_;
   Eigen::VectorXd s_star_;
   Eigen::MatrixXd L_, H_;  // L at the desired pose (controlled columns), H = L^T L
   int iterations_ = 0;
+  GrayImage desired_;
+  Intrinsics k_;
+  Plane plane_;
+  DepthImage desired_depth_;  // servo.depth desired or mean
 };
 
 LuminanceLaw::LuminanceLaw(const ServoConfig& c)
     : config_(c), p_(c.law_params.Get<LuminanceParams>()), mask_(DofMask(c.dof)) {}
 
-void LuminanceLaw::Teach(const GrayImage& desired, const Intrinsics& k, const Plane& plane) {
-  const LuminanceFeature f = ComputeLuminance(desired, k, plane, p_.border_px);
-  s_star_ = f.s;
-  L_ = MaskedColumns(f.L, mask_);
+void LuminanceLaw::Teach(const GrayImage& desired, const Intrinsics& k, const TaughtDepth& depth) {
+  desired_ = desired;
+  k_ = k;
+  plane_ = depth.plane;
+  if (depth.map) desired_depth_ = *depth.map;
+  s_star_ = LuminanceValues(desired, p_.border_px);
+  // With the frame's depth (servo.depth: current) L is made at every frame instead.
+  if (config_.depth != DepthMode::kCurrent) DesiredJacobian(nullptr);
+}
+
+void LuminanceLaw::DesiredJacobian(const ServoFrame* f) {
+  const InverseDepth zi = DesiredImageDepth(config_.depth, plane_,
+                                            desired_depth_.size() ? &desired_depth_ : nullptr, f);
+  const LuminanceFeature lf = ComputeLuminance(desired_, k_, zi, p_.border_px);
+  L_ = MaskedColumns(lf.L, mask_);
   H_ = L_.transpose() * L_;
 }
 
@@ -93,6 +112,7 @@ ServoCommand LuminanceLaw::Step(const ServoFrame& f) {
   const double mu = !lm ? 0.0 : (iterations_ < p_.switch_iteration ? p_.mu_initial : p_.mu_final);
   ++iterations_;
   const double lambda = p_.gain.value_or(ServoGain(config_, out.error_norm));
+  if (config_.depth == DepthMode::kCurrent) DesiredJacobian(&f);
   const DenseStep step = SolveDenseStep(H_, L_.transpose() * e, mu, lambda);
   if (!AcceptDenseStep(step, "luminance Hessian", out)) return out;
   out.v = UnmaskTwist(step.x, mask_);

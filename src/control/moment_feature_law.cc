@@ -7,6 +7,7 @@
 #include "control/twist_solver.h"
 #include "core/dark_background.h"
 #include "core/error.h"
+#include "features/dense_moment_jets.h"
 #include "schema/fields.h"
 
 namespace pmvs {
@@ -75,7 +76,9 @@ nlohmann::json MomentFeatureLaw::Summary() const {
   return j;
 }
 
-void MomentFeatureLaw::Teach(const GrayImage& taught, const Intrinsics& k, const Plane& plane) {
+void MomentFeatureLaw::Teach(const GrayImage& taught, const Intrinsics& k,
+                             const TaughtDepth& depth) {
+  const Plane& plane = depth.plane;
   zstar_ = 1 / plane.C;  // the desired plane is parallel: C = 1/Z*
   if (p_.intensity_compensation) p90_star_ = TargetPercentile90(taught);
   const GrayImage desired =
@@ -106,7 +109,33 @@ void MomentFeatureLaw::Teach(const GrayImage& taught, const Intrinsics& k, const
                           "one); this run uses half_turn (errors modulo pi)");
     }
   }
-  s_star_ = StackFeatures(config_.features, Input(m, plane));
+  desired_ = desired;
+  k_ = k;
+  m_star_ = m;
+  plane_ = plane;
+  desired_depth_ = depth.map ? *depth.map : DepthImage();
+  if (config_.depth == DepthMode::kPlane) {
+    s_star_ = StackFeatures(config_.features, Input(m, plane));
+  } else if (config_.depth != DepthMode::kCurrent) {
+    DesiredFeatures(nullptr);
+  } else {  // L* waits for the first frame's depth; s* is the same whatever the depth
+    s_star_ = StackFeatures(config_.features, Input(m, plane));
+  }
+}
+
+FeatureInput MomentFeatureLaw::DenseInput(const Moments& m, const GrayImage& image,
+                                          const Intrinsics& k, const InverseDepth& zi) const {
+  FeatureInput in = Input(m, Plane{0, 0, 1 / zstar_});  // the values, area_star, alpha's reference
+  in.m = DenseMomentJets(m, image, k, zi, MomentOptions().intensity_scale, in.m.order(),
+                         DenseWeightK());
+  in.mu = CentredMomentJets(in.m);
+  return in;
+}
+
+void MomentFeatureLaw::DesiredFeatures(const ServoFrame* frame) {
+  const InverseDepth zi = DesiredImageDepth(
+      config_.depth, plane_, desired_depth_.size() ? &desired_depth_ : nullptr, frame);
+  s_star_ = StackFeatures(config_.features, DenseInput(m_star_, desired_, k_, zi));
 }
 
 FeatureInput MomentFeatureLaw::Input(const Moments& m, const Plane& plane) const {
@@ -147,8 +176,18 @@ ServoCommand MomentFeatureLaw::Step(const ServoFrame& f) {
     return out;
   }
   const bool need_current = config_.interaction != Interaction::kDesired;
-  const Plane plane = need_current && f.true_plane ? *f.true_plane : Plane{0, 0, 1 / zstar_};
-  const FeatureInput in = Input(m, plane);
+  FeatureInput in;
+  if (config_.depth == DepthMode::kPlane || !need_current) {
+    const Plane plane = need_current && f.true_plane ? *f.true_plane : Plane{0, 0, 1 / zstar_};
+    in = Input(m, plane);
+  } else {
+    const DepthImage* desired_map = desired_depth_.size() ? &desired_depth_ : nullptr;
+    in = DenseInput(m, *image, f.k, CurrentImageDepth(config_.depth, plane_, desired_map, f));
+  }
+  // With the frame's depth the desired image's L changes with every frame.
+  if (config_.depth == DepthMode::kCurrent && config_.interaction != Interaction::kCurrent) {
+    DesiredFeatures(&f);
+  }
   const FeatureVector s = StackFeatures(config_.features, in);
   out.s = s.s;
   out.e = FeatureError(s, s_star_);

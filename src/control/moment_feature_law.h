@@ -38,7 +38,7 @@ void Fields(FieldVisitor& v, MomentParams& p);
 class MomentFeatureLaw : public ServoLaw {
  public:
   explicit MomentFeatureLaw(const ServoConfig& c);
-  void Teach(const GrayImage& desired, const Intrinsics& k, const Plane& plane) final;
+  void Teach(const GrayImage& desired, const Intrinsics& k, const TaughtDepth& depth) final;
   ServoCommand Step(const ServoFrame& f) final;
   std::vector<std::string> FeatureNames() const final { return config_.features; }
   nlohmann::json Summary() const override;
@@ -46,6 +46,7 @@ class MomentFeatureLaw : public ServoLaw {
   // With full-turn alpha: what decided its branch at each frame (docs/alpha_full_turn.md).
   std::vector<std::string> DiagnosticNames() const override;
   Eigen::MatrixXd InteractionMatrix() const override { return L_; }
+  DepthNeeds DepthNeeded() const override { return DepthNeedsOf(config_.depth); }
 
  protected:
   // Called once at teach time, before any moments (e.g. to size a weight to the image).
@@ -54,6 +55,8 @@ class MomentFeatureLaw : public ServoLaw {
   virtual FeatureInput Jets(const Moments& m, const Plane& plane, double zstar,
                             double area_star) const = 0;
   virtual std::string Phase() const = 0;
+  // The weight's K of the dense form (features/dense_moment_jets.h): 0 for unweighted moments.
+  virtual double DenseWeightK() const { return 0; }
   // The target's area in view, for the target-lost test (servo.lost_m00_fraction against the
   // taught image's): m00 of the law's own moments, unless they weight the image.
   virtual double VisibleArea(const GrayImage& image, const Intrinsics& k, const Moments& m) const {
@@ -69,6 +72,13 @@ class MomentFeatureLaw : public ServoLaw {
   std::array<bool, 6> mask_;
   // Builds the features' input with the law's taught state (full-turn alpha's reference).
   FeatureInput Input(const Moments& m, const Plane& plane) const;
+  // The same with the dense jets of `image` (whose moments m are) at the depth zi
+  // (servo.depth other than plane).
+  FeatureInput DenseInput(const Moments& m, const GrayImage& image, const Intrinsics& k,
+                          const InverseDepth& zi) const;
+  // s* with L at the desired image and the depth of servo.depth (frame: the current one, for
+  // servo.depth: current).
+  void DesiredFeatures(const ServoFrame* frame);
 
   double zstar_ = 1, area_star_ = 0, visible_star_ = 0, p90_star_ = 0;
   Eigen::MatrixXd L_;  // the last Step's interaction matrix
@@ -79,6 +89,11 @@ class MomentFeatureLaw : public ServoLaw {
   std::string alpha_effective_;
   std::vector<std::string> warnings_;
   FeatureVector s_star_;
+  GrayImage desired_;  // the taught image as the moments take it (after the black level)
+  Intrinsics k_;
+  Moments m_star_;
+  Plane plane_;
+  DepthImage desired_depth_;  // servo.depth desired or mean
 };
 
 // servo.moments.intensity_compensation: the 90th percentile of the pixels brighter than the background

@@ -81,10 +81,13 @@ class PgmLaw : public ServoLaw {
       : config_(c), p_(c.law_params.Get<PgmParams>()), mask_(DofMask(c.dof)),
         extended_(p_.spread == PgmSpread::kExtended) {}
 
-  void Teach(const GrayImage& desired, const Intrinsics& k, const Plane& plane) override {
+  DepthNeeds DepthNeeded() const override { return DepthNeedsOf(config_.depth); }
+
+  void Teach(const GrayImage& desired, const Intrinsics& k, const TaughtDepth& depth) override {
     desired_ = desired;
     k_ = k;
-    plane_ = plane;
+    plane_ = depth.plane;
+    if (depth.map) desired_depth_ = *depth.map;
     lambda_final_ = p_.lambda_g * desired.cols();
     lambda_initial_ = extended_ ? p_.lambda_g_initial * desired.cols() : lambda_final_;
     if (lambda_final_ < 0.5) {
@@ -163,10 +166,15 @@ class PgmLaw : public ServoLaw {
   // current one (every frame).
   void UpdateJacobian(const ServoFrame& f, const MixtureGrid& grid) {
     const Interaction mode = config_.interaction;
+    // With the frame's depth (servo.depth: current) the desired image's L changes every frame.
     const bool stale = jacobian_lambda_ < 0 || grid.step != jacobian_step_ ||
-                       std::abs(lambda_ - jacobian_lambda_) > p_.jacobian_refresh * jacobian_lambda_;
+                       std::abs(lambda_ - jacobian_lambda_) > p_.jacobian_refresh * jacobian_lambda_ ||
+                       config_.depth == DepthMode::kCurrent;
+    const DepthImage* desired_map = desired_depth_.size() ? &desired_depth_ : nullptr;
     if (mode != Interaction::kCurrent && stale) {
-      desired_jet_ = ComputeMixtureJet(desired_, k_, plane_, lambda_, grid, ws_);
+      desired_jet_ = ComputeMixtureJet(desired_, k_,
+                                       DesiredImageDepth(config_.depth, plane_, desired_map, &f),
+                                       lambda_, grid, ws_);
       jacobian_lambda_ = lambda_;
       jacobian_step_ = grid.step;
       ++refreshes_;
@@ -174,8 +182,9 @@ class PgmLaw : public ServoLaw {
     if (mode == Interaction::kDesired && !stale) return;
     MixtureJet jet = desired_jet_;
     if (mode != Interaction::kDesired) {
-      const Plane plane = f.true_plane ? *f.true_plane : plane_;
-      const MixtureJet cur = ComputeMixtureJet(*f.image, f.k, plane, lambda_, grid, ws_);
+      const MixtureJet cur =
+          ComputeMixtureJet(*f.image, f.k, CurrentImageDepth(config_.depth, plane_, desired_map, f),
+                            lambda_, grid, ws_);
       if (mode == Interaction::kCurrent) {
         jet = cur;
       } else {
@@ -195,6 +204,7 @@ class PgmLaw : public ServoLaw {
   GrayImage desired_;
   Intrinsics k_;
   Plane plane_;
+  DepthImage desired_depth_;  // servo.depth desired or mean
   MixtureGrid fine_;
   MixtureWorkspace ws_;
   Eigen::VectorXd G_star_fine_, G_;

@@ -38,6 +38,15 @@ const std::vector<std::pair<std::string, Interaction>>& InteractionNames() {
   return names;
 }
 
+const std::vector<std::pair<std::string, DepthMode>>& DepthModeNames() {
+  static const std::vector<std::pair<std::string, DepthMode>> names = {
+      {"plane", DepthMode::kPlane},
+      {"desired", DepthMode::kDesired},
+      {"current", DepthMode::kCurrent},
+      {"mean", DepthMode::kMean}};
+  return names;
+}
+
 void Fields(FieldVisitor& v, BorderConfig& b) {
   v.Enum("policy", b.policy, BorderPolicyNames());
   v.Int("margin_px", b.margin_px, 0, INT_MAX);
@@ -66,6 +75,10 @@ void Fields(FieldVisitor& v, ServoConfig& s) {
   v.Double("gain", s.gain, Positive());
   v.Struct("adaptive_gain", s.adaptive_gain);
   v.Enum("interaction", s.interaction, InteractionNames());
+  v.Enum("depth", s.depth, DepthModeNames());
+  // The laws of law_list.inc all follow servo.depth; a runtime (Python) law gets no depth map.
+  v.Check(s.depth == DepthMode::kPlane || !IsRuntimeLaw(s.law), "depth",
+          "must be plane for law " + s.law + ", which takes no depth map");
   v.Int("max_iterations", s.max_iterations, 1, INT_MAX);
   v.Double("tolerance", s.tolerance, Positive());
   v.Double("still_velocity", s.still_velocity, Positive());

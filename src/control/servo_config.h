@@ -36,6 +36,13 @@ struct BorderConfig {
 enum class Interaction { kDesired, kCurrent, kMean };
 const std::vector<std::pair<std::string, Interaction>>& InteractionNames();
 
+// The depth that the interaction matrices take (docs/domain.md, "Depth"): the plane at Z* that
+// the paper assumes, the depth map rendered at the desired pose, the current frame's (an RGB-D
+// camera), or each image's own (the desired image's with the desired map, the current's with
+// the current map).
+enum class DepthMode { kPlane, kDesired, kCurrent, kMean };
+const std::vector<std::pair<std::string, DepthMode>>& DepthModeNames();
+
 // When the run loop stops a run (src/loop/stop_policy.h; docs/stop_rules.md). Each rule is
 // evidence that the run has ended: arrived (tolerance, settled), cannot see the target (lost,
 // plane crossed), is blocked (joint limit) or makes no progress. The windows are counted in the
@@ -77,6 +84,7 @@ struct ServoConfig {
   double gain = 0.5;  // lambda
   AdaptiveGainConfig adaptive_gain;
   Interaction interaction = Interaction::kDesired;
+  DepthMode depth = DepthMode::kPlane;
   int max_iterations = 1500;
   double tolerance = 1e-6;       // converged when |s - s*| < tolerance
   double still_velocity = 1e-4;  // |v| below which the camera counts as nearly still

@@ -16,6 +16,7 @@
 #include "control/servo_config.h"
 #include "core/image.h"
 #include "core/intrinsics.h"
+#include "core/inverse_depth.h"
 #include "core/pose.h"
 
 namespace pmvs {
@@ -27,9 +28,39 @@ struct ServoFrame {
   int iteration = 0;
   double t = 0;
   // The true plane of the target in the current camera frame, from the simulator. Only the
-  // "current" interaction matrix uses it, and summary.json labels such runs as using it.
+  // "current" interaction matrix uses it with servo.depth: plane, and summary.json labels such
+  // runs as using it.
   std::optional<Plane> true_plane;
+  // The frame's metric depth (loop/servo_plant.h, RenderGrayDepth), when the law asked for it
+  // (ServoLaw::DepthNeeded: per_frame); else null.
+  const DepthImage* depth = nullptr;
 };
+
+// The desired view's depth as a law is taught it.
+struct TaughtDepth {
+  Plane plane;                      // the taught plane at Z* (servo.depth: plane)
+  const DepthImage* map = nullptr;  // rendered at the desired pose, when the law asked for it
+  TaughtDepth(const Plane& p, const DepthImage* m = nullptr) : plane(p), map(m) {}  // NOLINT
+};
+
+// What depth a law needs from the loop: the desired view's map at teach, the frame's per frame.
+struct DepthNeeds {
+  bool at_teach = false, per_frame = false;
+};
+// servo.depth's needs (docs/domain.md, "Depth"): desired -> at teach, current -> per frame, mean
+// -> both, plane -> neither.
+DepthNeeds DepthNeedsOf(DepthMode mode);
+// The depth that the desired image's interaction matrix takes, and the current image's:
+//   servo.depth  desired image's L              current image's L
+//   plane        the taught plane               the simulator's plane (else the taught one)
+//   desired      the desired map                the desired map
+//   current      the frame's map                the frame's map
+//   mean         the desired map                the frame's map
+// Throws MathError when the map is missing (the loop did not render what DepthNeeded asked).
+InverseDepth DesiredImageDepth(DepthMode mode, const Plane& taught, const DepthImage* desired_map,
+                               const ServoFrame* frame);
+InverseDepth CurrentImageDepth(DepthMode mode, const Plane& taught, const DepthImage* desired_map,
+                               const ServoFrame& frame);
 
 // kError: the law itself failed (a law written in Python raised, python/py_law.cc); the message
 // says why, and the run ends with status law_error.
@@ -58,8 +89,9 @@ struct ServoCommand {
 class ServoLaw {
  public:
   virtual ~ServoLaw() = default;
-  // The desired image, with the controller's intrinsics and the plane at the desired pose.
-  virtual void Teach(const GrayImage& desired, const Intrinsics& k, const Plane& desired_plane) = 0;
+  // The desired image, with the controller's intrinsics and the desired view's depth (its plane,
+  // and its depth map when DepthNeeded asks for it at teach).
+  virtual void Teach(const GrayImage& desired, const Intrinsics& k, const TaughtDepth& depth) = 0;
   virtual ServoCommand Step(const ServoFrame& frame) = 0;
   // Names of the entries of ServoCommand::s (log.csv columns).
   virtual std::vector<std::string> FeatureNames() const = 0;
@@ -78,6 +110,9 @@ class ServoLaw {
   // observation; empty for a law without one (the dense laws, whose features are the image).
   // A copy: not called in the run loop.
   virtual Eigen::MatrixXd InteractionMatrix() const { return {}; }
+  // The depth maps this law needs, which the loop renders for it: the built-in laws follow
+  // servo.depth (DepthNeedsOf); a runtime law needs none, and servo.depth must be plane for it.
+  virtual DepthNeeds DepthNeeded() const { return {}; }
 };
 
 // The law's TimeConstantGain, or servo.gain; with the adaptive gain its smallest value,

@@ -61,6 +61,7 @@ class WeightedMomentsLaw : public MomentFeatureLaw {
     return MakeWeightedFeatureInput(m, plane, zstar, area_star, K_);
   }
   std::string Phase() const override { return "weighted_moments"; }
+  double DenseWeightK() const override { return K_; }
   double VisibleArea(const GrayImage& image, const Intrinsics& k, const Moments&) const override {
     MomentOptions o;
     o.order = 0;

@@ -95,13 +95,13 @@ void MixtureValues(const GrayImage& I, double lambda, const MixtureGrid& grid,
   HorizontalPass(ws.rows_g, ws.g, grid, ws, G.data(), false);
 }
 
-MixtureJet ComputeMixtureJet(const GrayImage& I, const Intrinsics& k, const Plane& plane,
+MixtureJet ComputeMixtureJet(const GrayImage& I, const Intrinsics& k, const InverseDepth& zi,
                              double lambda, const MixtureGrid& grid) {
   MixtureWorkspace ws;
-  return ComputeMixtureJet(I, k, plane, lambda, grid, ws);
+  return ComputeMixtureJet(I, k, zi, lambda, grid, ws);
 }
 
-MixtureJet ComputeMixtureJet(const GrayImage& I, const Intrinsics& k, const Plane& plane,
+MixtureJet ComputeMixtureJet(const GrayImage& I, const Intrinsics& k, const InverseDepth& zi,
                              double lambda, const MixtureGrid& grid, MixtureWorkspace& ws) {
   Check(I, lambda, grid);
   std::vector<double> gs, hs;
@@ -117,7 +117,7 @@ MixtureJet ComputeMixtureJet(const GrayImage& I, const Intrinsics& k, const Plan
   // d(g1(du) g1(dv)) / dlambda = h1(du) g1(dv) + g1(du) h1(dv)
   HorizontalPass(ws.rows_g, ws.h, grid, ws, j.dG.data(), false);
   HorizontalPass(ws.rows_h, ws.g, grid, ws, j.dG.data(), true);
-  ComputePhotometricInteraction(I, k, plane, kScale, ws.interaction);
+  ComputePhotometricInteraction(I, k, zi, kScale, ws.interaction);
   j.L.resize(grid.size(), 6);
   for (int c = 0; c < 6; ++c) {
     VerticalPass(ws.interaction[c], ws.g, grid, ws, ws.rows_g);

@@ -17,6 +17,7 @@
 
 #include "core/image.h"
 #include "core/intrinsics.h"
+#include "core/inverse_depth.h"
 #include "features/photometric_interaction.h"
 
 namespace pmvs {
@@ -61,11 +62,11 @@ struct MixtureWorkspace {
 void MixtureValues(const GrayImage& I, double lambda, const MixtureGrid& grid,
                    MixtureWorkspace& ws, Eigen::VectorXd& G);
 
-// G, dG / dlambda and L_G for the plane 1/Z = A x + B y + C.
-MixtureJet ComputeMixtureJet(const GrayImage& I, const Intrinsics& k, const Plane& plane,
+// G, dG / dlambda and L_G for the depth zi (the plane 1/Z = A x + B y + C or a depth image).
+MixtureJet ComputeMixtureJet(const GrayImage& I, const Intrinsics& k, const InverseDepth& zi,
                              double lambda, const MixtureGrid& grid);
 // The same with the caller's buffers.
-MixtureJet ComputeMixtureJet(const GrayImage& I, const Intrinsics& k, const Plane& plane,
+MixtureJet ComputeMixtureJet(const GrayImage& I, const Intrinsics& k, const InverseDepth& zi,
                              double lambda, const MixtureGrid& grid, MixtureWorkspace& ws);
 
 }  // namespace pmvs

@@ -38,7 +38,7 @@ Eigen::VectorXd LuminanceValues(const GrayImage& I, int border) {
   return s;
 }
 
-LuminanceFeature ComputeLuminance(const GrayImage& I, const Intrinsics& k, const Plane& plane,
+LuminanceFeature ComputeLuminance(const GrayImage& I, const Intrinsics& k, const InverseDepth& zi,
                                   int border) {
   ValidateIntrinsics(k);
   LuminanceFeature f;
@@ -51,7 +51,7 @@ LuminanceFeature ComputeLuminance(const GrayImage& I, const Intrinsics& k, const
       const double x = k.x(u);
       const double Ix = k.fx * DerivativeU(I, u, v), Iy = k.fy * DerivativeV(I, u, v);
       double row[6];  // eq. (13)
-      LuminanceRow(x, y, Ix, Iy, plane.InverseDepth(x, y), row);
+      LuminanceRow(x, y, Ix, Iy, zi(u, v, x, y), row);
       for (int j = 0; j < 6; ++j) f.L((v - border) * w + (u - border), j) = row[j];
     }
   }

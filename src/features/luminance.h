@@ -1,5 +1,6 @@
 // The pure-luminance feature of Collewet & Marchand (2011): s = the image intensities I(u, v) over
-// the image minus a border, and L_I = -grad(I)^T L_x (eq. 12-13) with 1/Z = A x + B y + C.
+// the image minus a border, and L_I = -grad(I)^T L_x (eq. 12-13) with 1/Z = A x + B y + C, or the
+// inverse of a depth image's Z at each pixel (core/inverse_depth.h).
 // Gradients use ViSP's 7-tap derivative filter (vpImageFilter::derivativeFilterX/Y) scaled by
 // the focal lengths, so I_x = fx dI/du is the gradient on the normalised plane.
 #pragma once
@@ -7,6 +8,7 @@
 
 #include "core/image.h"
 #include "core/intrinsics.h"
+#include "core/inverse_depth.h"
 
 namespace pmvs {
 
@@ -31,7 +33,7 @@ double DerivativeU(const GrayImage& I, int u, int v);
 double DerivativeV(const GrayImage& I, int u, int v);
 
 // Throws InputError when the border leaves no pixel or is smaller than the filter's 3 pixels.
-LuminanceFeature ComputeLuminance(const GrayImage& I, const Intrinsics& k, const Plane& plane,
+LuminanceFeature ComputeLuminance(const GrayImage& I, const Intrinsics& k, const InverseDepth& zi,
                                   int border);
 
 // Intensities only (for the current image when L is taken at the desired pose).

@@ -1,6 +1,7 @@
 #include "features/orthogonal_moments.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -267,6 +268,28 @@ Eigen::MatrixXd DomInteraction(const DomProjection& p, const DomBasis& basis, co
   Eigen::MatrixXd L(idx.size(), 6);
   for (size_t i = 0; i < idx.size(); ++i)
     for (int c = 0; c < 6; ++c) L(i, c) = cols[c](idx[i].first, idx[i].second);
+  return L;
+}
+
+Eigen::MatrixXd DomInteractionPerPixel(const GrayImage& I, const Intrinsics& k,
+                                       const DomBasis& basis, const InverseDepth& zi, int order) {
+  const DomGrid& g = basis.grid;
+  if (I.cols() != g.width || I.rows() != g.height) {
+    throw MathError("orthogonal moments: image size changed since teach");
+  }
+  Eigen::MatrixXd Tx, Ty;
+  AxisFunctions(basis.x.t.topRows(order + 1), g.border, g.width, Tx, nullptr);
+  AxisFunctions(basis.y.t.topRows(order + 1), g.border, g.height, Ty, nullptr);
+  std::array<GrayImage, 6> LI;
+  ComputePhotometricInteraction(I, k, zi, kScale, LI);
+  const std::vector<std::pair<int, int>> idx = DomIndices(order);
+  Eigen::MatrixXd L(idx.size(), 6);
+  for (int c = 0; c < 6; ++c) {
+    // sum_v t_m(v) sum_u t_n(u) L_I(v, u): (H x W) (W x n), then (n x H) (H x m).
+    const Eigen::MatrixXd rows = LI[c].matrix().cast<double>() * Tx;
+    const Eigen::MatrixXd S = rows.transpose() * Ty;
+    for (size_t i = 0; i < idx.size(); ++i) L(i, c) = S(idx[i].first, idx[i].second);
+  }
   return L;
 }
 

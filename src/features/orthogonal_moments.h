@@ -14,6 +14,7 @@
 
 #include "core/image.h"
 #include "core/intrinsics.h"
+#include "core/inverse_depth.h"
 #include "features/photometric_interaction.h"
 
 namespace pmvs {
@@ -80,6 +81,13 @@ Eigen::VectorXd DomMoments(const DomProjection& p, int order);
 // the basis's order, and the projection has the gradient's moments.
 Eigen::MatrixXd DomInteraction(const DomProjection& p, const DomBasis& basis, const Intrinsics& k,
                                const Plane& plane, int order);
+// The same interaction for any depth (servo.depth, docs/direct_laws.md, "Depth"): the luminance
+// interaction L_I(x, Z(x)) of each pixel (features/photometric_interaction.h) summed against
+// t_n(u) t_m(v). With the plane's depth it equals DomInteraction up to rounding: the gradient's
+// moments there are this sum moved onto the basis by summation by parts, with the same
+// difference operator (tests/math/depth_interaction_test.cc).
+Eigen::MatrixXd DomInteractionPerPixel(const GrayImage& I, const Intrinsics& k,
+                                       const DomBasis& basis, const InverseDepth& zi, int order);
 
 // The parameters that the paper places from the image (docs/direct_laws.md, "Parameters from the
 // image"): the intensity centroid of each image on the grid, averaged over the current and the

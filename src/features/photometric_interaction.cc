@@ -23,7 +23,7 @@ inline double Central6(float m3, float m2, float m1, float p1, float p2, float p
 
 // Fills columns[j](v, u) with L_I's entry j inside the margin and zero in it.
 template <class Image>
-void Fill(const GrayImage& I, const Intrinsics& k, const Plane& plane, double scale,
+void Fill(const GrayImage& I, const Intrinsics& k, const InverseDepth& zi, double scale,
           std::array<Image, 6>& columns) {
   CheckSize(I);
   ValidateIntrinsics(k);
@@ -46,7 +46,7 @@ void Fill(const GrayImage& I, const Intrinsics& k, const Plane& plane, double sc
                         Central6(I(v - 3, u), I(v - 2, u), I(v - 1, u), I(v + 1, u), I(v + 2, u),
                                  I(v + 3, u));
       double row[6];
-      LuminanceRow(x, y, Ix, Iy, plane.InverseDepth(x, y), row);
+      LuminanceRow(x, y, Ix, Iy, zi(u, v, x, y), row);
       for (int j = 0; j < 6; ++j) columns[j](v, u) = static_cast<typename Image::Scalar>(row[j]);
     }
   }
@@ -55,15 +55,15 @@ void Fill(const GrayImage& I, const Intrinsics& k, const Plane& plane, double sc
 }  // namespace
 
 PhotometricInteraction ComputePhotometricInteraction(const GrayImage& I, const Intrinsics& k,
-                                                     const Plane& plane, double scale) {
+                                                     const InverseDepth& zi, double scale) {
   PhotometricInteraction p;
-  Fill(I, k, plane, scale, p.column);
+  Fill(I, k, zi, scale, p.column);
   return p;
 }
 
-void ComputePhotometricInteraction(const GrayImage& I, const Intrinsics& k, const Plane& plane,
+void ComputePhotometricInteraction(const GrayImage& I, const Intrinsics& k, const InverseDepth& zi,
                                    double scale, std::array<GrayImage, 6>& columns) {
-  Fill(I, k, plane, scale, columns);
+  Fill(I, k, zi, scale, columns);
 }
 
 }  // namespace pmvs

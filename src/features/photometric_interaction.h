@@ -15,6 +15,7 @@
 
 #include "core/image.h"
 #include "core/intrinsics.h"
+#include "core/inverse_depth.h"
 
 namespace pmvs {
 
@@ -29,12 +30,13 @@ struct PhotometricInteraction {
   std::array<ImageD, 6> column;  // column[k](v, u): L_I's entry for DOF k (vx vy vz wx wy wz)
 };
 
-// I scaled by `scale` (1/255: intensities on [0, 1]), the plane 1/Z = A x + B y + C.
+// I scaled by `scale` (1/255: intensities on [0, 1]), the depth the plane 1/Z = A x + B y + C or
+// a depth image (core/inverse_depth.h).
 PhotometricInteraction ComputePhotometricInteraction(const GrayImage& I, const Intrinsics& k,
-                                                     const Plane& plane, double scale);
+                                                     const InverseDepth& zi, double scale);
 // The same in float, into buffers that are reused when they have the image's size (the Gaussian
 // mixture's Jacobian, recomputed as its spread changes).
-void ComputePhotometricInteraction(const GrayImage& I, const Intrinsics& k, const Plane& plane,
+void ComputePhotometricInteraction(const GrayImage& I, const Intrinsics& k, const InverseDepth& zi,
                                    double scale, std::array<GrayImage, 6>& columns);
 
 }  // namespace pmvs

@@ -24,6 +24,7 @@
 #include "loop/stop_policy.h"
 #include "perturb/perturbation_engine.h"
 #include "scenario/scenario_poses.h"
+#include "schema/fields.h"
 
 namespace pmvs {
 namespace {
@@ -68,6 +69,7 @@ std::string OutDir(const Scenario& sc, const RunOptions& o) {
 // What teaching left, kept for a reset that shows the law the same desired view again.
 struct TaughtView {
   GrayImage desired;
+  DepthImage depth;  // when the law asked for the desired view's depth
 };
 
 struct ServoSession::State {
@@ -98,6 +100,7 @@ struct ServoSession::State {
   Eigen::Isometry3d w_T_des, w_T_init;
   ServoCommand cmd;
   GrayImage image;
+  DepthImage depth;  // the frame's depth, when the law asked for it
   // The observed frame, waiting for its twist.
   int it = 0;
   FrameRecord rec;
@@ -130,12 +133,20 @@ void Teach(State& r, const TaughtView* seen = nullptr) {
   ServoPlant& w = *r.plant;
   w.PlaceCamera(r.w_T_des);
   w.ApplyTeachPerturbations(*r.perturb);
-  r.taught.desired = seen ? seen->desired : w.RenderGray();
+  const DepthNeeds needs = r.law->DepthNeeded();
+  if (seen && (!needs.at_teach || seen->depth.size())) {
+    r.taught = *seen;
+  } else if (needs.at_teach) {
+    w.RenderGrayDepth(&r.taught.desired, &r.taught.depth);
+  } else {
+    r.taught.desired = w.RenderGray();
+  }
   const GrayImage& desired = r.taught.desired;
   Plane plane_des = PlaneFromPose(w.TargetInCamera());
   const double zscale = r.perturb->ControllerZstar(1.0 / plane_des.C) * plane_des.C;
   plane_des.A /= zscale, plane_des.B /= zscale, plane_des.C /= zscale;
-  r.law->Teach(desired, r.k_ctl, plane_des);
+  r.law->Teach(desired, r.k_ctl,
+               TaughtDepth(plane_des, needs.at_teach ? &r.taught.depth : nullptr));
   w.PlaceCamera(r.w_T_init);
   r.recorder.Taught(desired, r.law->FeatureNames(), r.law->DiagnosticNames());
   for (const std::string& warning : r.law->Warnings()) {
@@ -150,7 +161,13 @@ void Observe(State& r, int it) {
   r.it = it;
   r.t0 = Clock::now();
   w.ApplyWorldPerturbations(*r.perturb);
-  r.image = r.perturb->ProcessImage(w.RenderGray(), it);
+  if (r.law->DepthNeeded().per_frame) {
+    GrayImage gray;
+    w.RenderGrayDepth(&gray, &r.depth);
+    r.image = r.perturb->ProcessImage(std::move(gray), it);
+  } else {
+    r.image = r.perturb->ProcessImage(w.RenderGray(), it);
+  }
   r.t1 = Clock::now();
   ServoFrame f;
   f.image = &r.image;
@@ -159,6 +176,7 @@ void Observe(State& r, int it) {
   f.t = w.time();
   const Eigen::Isometry3d c_T_t = w.TargetInCamera();
   f.true_plane = PlaneFromPose(c_T_t);
+  if (r.depth.size()) f.depth = &r.depth;
   r.cmd = r.law->Step(f);
   r.t2 = Clock::now();
 
@@ -247,7 +265,9 @@ nlohmann::json Summarize(State& r, StopVerdict verdict, int iterations) {
   s["robot_model"] = r.sc.robot.model;
   s["twist_tracking"] = r.recorder.TrackingJson();
   s["border_touch_frames"] = r.recorder.border_frames();
-  s["interaction_uses_true_plane"] = r.sc.servo.interaction != Interaction::kDesired;
+  s["interaction_uses_true_plane"] =
+      r.sc.servo.interaction != Interaction::kDesired && r.sc.servo.depth == DepthMode::kPlane;
+  s["depth"] = FieldVisitor::NameOf(r.sc.servo.depth, DepthModeNames());
   s["timing"] = r.recorder.TimingJson();
   const Intrinsics& k = w.intrinsics();
   s["intrinsics"] = {{"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx}, {"cy", k.cy}};

@@ -16,7 +16,7 @@ namespace {
 class ConstantLaw : public ServoLaw {
  public:
   explicit ConstantLaw(double vx) : vx_(vx) {}
-  void Teach(const GrayImage&, const Intrinsics&, const Plane&) override {}
+  void Teach(const GrayImage&, const Intrinsics&, const TaughtDepth&) override {}
   ServoCommand Step(const ServoFrame&) override {
     ServoCommand c;
     c.v(0) = vx_;
