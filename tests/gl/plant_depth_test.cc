@@ -55,13 +55,14 @@ TEST(PlantDepth, EveryPlantsDepthIsThePlanesAnalyticDepthWhereTheTargetIsSeen) {
       // A pixel counts when its centre's ray meets the target at least 2 pixel footprints inside
       // its edge: the depth buffer is sampled at pixel centres, but the edge pixels' rasterised
       // coverage differs with the GL's rounding.
-      double worst = 0;
+      double worst = 0, worst_all = 0;
       int seen = 0;
       for (int v = 0; v < depth.rows(); ++v) {
         for (int u = 0; u < depth.cols(); ++u) {
           const double x = k.x(u), y = k.y(v), zi = plane.InverseDepth(x, y);
           if (!(zi > 0)) continue;
           const double Z = 1 / zi;
+          if (depth(v, u) > 0) worst_all = std::max(worst_all, std::abs(depth(v, u) - Z) / Z);
           const Eigen::Vector3d o = o_T_c * Eigen::Vector3d(x * Z, y * Z, Z);
           const double margin = 2 * Z / k.fx;
           if (std::abs(o.x()) > kHalfWidth - margin || std::abs(o.y()) > kHalfHeight - margin)
@@ -70,8 +71,8 @@ TEST(PlantDepth, EveryPlantsDepthIsThePlanesAnalyticDepthWhereTheTargetIsSeen) {
           worst = std::max(worst, std::abs(depth(v, u) - Z) / Z);
         }
       }
-      std::printf("[depth] %-11s %-7s: %d target pixels, max |Z - Z_plane| / Z = %.2e\n", model,
-                  view.name, seen, worst);
+      std::printf("[depth] %-11s %-7s: %d target pixels, max |Z - Z_plane| / Z = %.2e (%.2e "
+                  "over every pixel)\n", model, view.name, seen, worst, worst_all);
       EXPECT_GT(seen, 2000) << model << " " << view.name;
       EXPECT_LT(worst, 1e-4) << model << " " << view.name;
     }
