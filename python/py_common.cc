@@ -91,6 +91,12 @@ py::array_t<float> ToUnitArray(const GrayImage& image) {
   return a;
 }
 
+py::array_t<float> DepthArray(const DepthImage& depth) {
+  py::array_t<float> a({depth.rows(), depth.cols()});
+  std::copy(depth.data(), depth.data() + depth.size(), a.mutable_data());
+  return a;
+}
+
 py::array_t<std::uint8_t> ToByteArray(const GrayImage& image) {
   py::array_t<std::uint8_t> a({image.rows(), image.cols()});
   std::uint8_t* p = a.mutable_data();

@@ -43,6 +43,8 @@ GrayImage GrayOf(const ImageArg& image);
 // A 0..255 gray image as float32 in [0, 1], H x W; or as uint8 0..255, rounded to the nearest.
 py::array_t<float> ToUnitArray(const GrayImage& image);
 py::array_t<std::uint8_t> ToByteArray(const GrayImage& image);
+// A depth image (metres, 0 where nothing is seen) as float32 H x W (a copy).
+py::array_t<float> DepthArray(const DepthImage& depth);
 
 // (A, B, C) of the plane 1/Z = A x + B y + C, from any sequence of three numbers.
 Plane ToPlane(const py::handle& seq, const std::string& what);

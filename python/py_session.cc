@@ -28,8 +28,9 @@ py::array_t<std::uint8_t> RgbArray(const RgbImage& rgb) {
 }
 
 // What a run of a session uses beyond its scenario: nothing written unless out= asks for it.
-RunOptions SessionOptions(const std::string& out, bool frames) {
+RunOptions SessionOptions(const std::string& out, bool frames, bool depth) {
   RunOptions opt;
+  opt.render_depth = depth;
   opt.progress = false;
   opt.write_frames = frames;
   opt.handle_signals = false;  // Ctrl-C stays Python's KeyboardInterrupt, between steps
@@ -44,12 +45,13 @@ class Session {
  public:
   Session(const py::object& scenario, const py::object& set, const py::object& out,
           const py::object& frames, const py::object& initial_sampler,
-          const py::object& image_dtype)
+          const py::object& image_dtype, const py::object& depth)
       : scenario_arg_(scenario),
         sets_(SetsArg(set, "set")),
         scenario_(LoadScenarioArg(scenario, sets_)),
         out_(PathArg(out, "out").value_or("")),
-        frames_(BoolArg(frames, "frames")) {
+        frames_(BoolArg(frames, "frames")),
+        depth_(BoolArg(depth, "depth")) {
     const std::string dtype = StrArg(image_dtype, "image_dtype");
     if (dtype != "float32" && dtype != "uint8") {
       throw py::value_error("image_dtype: must be float32 or uint8, got '" + dtype + "'");
@@ -88,7 +90,7 @@ class Session {
     if (o.translation_m) sc.initial.translation_m = *o.translation_m;
     if (o.rotation_deg) sc.initial.rotation_deg = *o.rotation_deg;
     initial_ = sc.initial;
-    const RunOptions opt = SessionOptions(out_, frames_);
+    const RunOptions opt = SessionOptions(out_, frames_, depth_);
     const ScopedMujocoHandlers mujoco_handlers;
     ended_summary_ = py::none();
     ended_log_ = py::none();
@@ -168,6 +170,7 @@ class Session {
     if (bytes_) obs["image"] = ToByteArray(s_->image());
     else obs["image"] = ToUnitArray(s_->image());
     obs["k"] = s_->intrinsics();
+    if (depth_) obs["depth"] = DepthArray(*s_->depth());
     obs["s"] = c.s;
     obs["error"] = c.e;
     obs["L"] = s_->law().InteractionMatrix();
@@ -210,6 +213,7 @@ class Session {
   std::string out_;
   bool frames_ = false;
   bool bytes_ = false;  // obs["image"] as uint8 0..255 rather than float32 [0, 1]
+  bool depth_ = false;  // obs["depth"]: the frame's metric depth
   std::optional<campaign::PoseSampler> sampler_;
   InitialConfig initial_;
   std::unique_ptr<ServoSession> s_;
@@ -223,10 +227,11 @@ void BindSession(py::module_& m) {
                       "One servo run a frame at a time, with Gymnasium's Env conventions "
                       "(docs/python.md, \"Sessions\")")
       .def(py::init<const py::object&, const py::object&, const py::object&, const py::object&,
-                    const py::object&, const py::object&>(),
+                    const py::object&, const py::object&, const py::object&>(),
            py::arg("scenario") = py::none(), py::arg("set") = py::list(),
            py::arg("out") = py::none(), py::arg("frames") = false,
-           py::arg("initial_sampler") = py::none(), py::arg("image_dtype") = "float32")
+           py::arg("initial_sampler") = py::none(), py::arg("image_dtype") = "float32",
+           py::arg("depth") = false)
       .def("reset", &Session::Reset, py::arg("seed") = py::none(), py::arg("options") = py::none(),
            "(obs, info): a new run in the same world (the MuJoCo model and GL context kept): "
            "teach, go to the initial pose, observe frame 0. seed seeds the sensor noise "

@@ -143,12 +143,12 @@ class ServoEnv(Env):
     (docs/python.md, "Training").
 
     ServoEnv(scenario=None, set=[], stop_rules="terminal", image_dtype="uint8",
-             initial_sampler=None, out=None, render_mode=None)
+             initial_sampler=None, out=None, render_mode=None, depth=False)
     """
     metadata = {"render_modes": ["rgb_array"], "render_fps": 30}
 
     def __init__(self, scenario=None, set=[], stop_rules="terminal", image_dtype="uint8",
-                 initial_sampler=None, out=None, render_mode=None):
+                 initial_sampler=None, out=None, render_mode=None, depth=False):
         if not isinstance(set, (list, tuple)):
             raise TypeError('set: must be a list of "key.path=value" strings, got '
                             + type(set).__name__)
@@ -160,8 +160,11 @@ class ServoEnv(Env):
             raise ValueError(f"render_mode: must be None or 'rgb_array', got {render_mode!r}")
         self.render_mode = render_mode
         self.stop_rules = stop_rules
+        if not isinstance(depth, bool):
+            raise TypeError("depth: must be a bool, got " + type(depth).__name__)
         self.session = _pmvs.Session(scenario, set=list(set) + STOP_RULES[stop_rules], out=out,
-                                     initial_sampler=initial_sampler, image_dtype=image_dtype)
+                                     initial_sampler=initial_sampler, image_dtype=image_dtype,
+                                     depth=depth)
         sc = self.session.scenario
         self.metadata = dict(self.metadata, render_fps=sc["camera"]["rate_hz"])
         self._success = sc["success"]
@@ -176,6 +179,8 @@ class ServoEnv(Env):
             spaces["image"] = Box(0, 255, (h, w), np.uint8)
         else:
             spaces["image"] = Box(0.0, 1.0, (h, w), np.float32)
+        if depth:  # metres along the optical axis, 0 where nothing is seen
+            spaces["depth"] = Box(0.0, np.inf, (h, w), np.float32)
         spaces["k"] = Box(np.array([0, 0, -np.inf, -np.inf]), np.full(4, np.inf), dtype=np.float64)
         for key in ("s", "error", "L"):
             if obs[key].size:
@@ -185,6 +190,8 @@ class ServoEnv(Env):
 
     def _obs(self, obs):
         out = {"image": obs["image"], "k": self._k.copy()}
+        if "depth" in self.observation_space.spaces:
+            out["depth"] = obs["depth"]
         for key in ("s", "error", "L"):
             if key in self.observation_space.spaces:
                 out[key] = obs[key]

@@ -33,6 +33,9 @@ struct RunOptions {
   // false: nothing is written (no folder, lock, images or summary.json); log.csv's rows are kept
   // in memory only (RunResult::log), as pmvs.Session does without out= (docs/python.md).
   bool write_files = true;
+  // Render each frame's metric depth even when the law does not need it (pmvs.Session's
+  // depth=True): ServoSession::depth().
+  bool render_depth = false;
 };
 
 struct RunResult {

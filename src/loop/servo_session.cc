@@ -161,7 +161,7 @@ void Observe(State& r, int it) {
   r.it = it;
   r.t0 = Clock::now();
   w.ApplyWorldPerturbations(*r.perturb);
-  if (r.law->DepthNeeded().per_frame) {
+  if (r.law->DepthNeeded().per_frame || r.opt.render_depth) {
     GrayImage gray;
     w.RenderGrayDepth(&gray, &r.depth);
     r.image = r.perturb->ProcessImage(std::move(gray), it);
@@ -365,6 +365,9 @@ const RunResult& ServoSession::Finish() {
 
 int ServoSession::iteration() const { return r_->it; }
 const GrayImage& ServoSession::image() const { return r_->image; }
+const DepthImage* ServoSession::depth() const {
+  return r_->depth.size() ? &r_->depth : nullptr;
+}
 const ServoCommand& ServoSession::command() const { return r_->cmd; }
 const Intrinsics& ServoSession::intrinsics() const { return r_->k_ctl; }
 PoseError ServoSession::pose_error() const { return r_->rec.pose; }

@@ -54,6 +54,10 @@ class ServoSession {
   // intrinsics, and the true camera pose error.
   int iteration() const;
   const GrayImage& image() const;
+  // The frame's metric depth (docs/domain.md, "Depth": Z in metres per pixel, 0 where nothing is
+  // seen), as rendered, before any sensor model; null unless the law needs it per frame or
+  // RunOptions::render_depth.
+  const DepthImage* depth() const;
   const ServoCommand& command() const;
   const Intrinsics& intrinsics() const;
   PoseError pose_error() const;

@@ -37,6 +37,19 @@ def test_spaces_contain_every_observation_and_actions_stay_in_bounds(sets):
     assert set(env.observation_space.keys()) == {"image", "k"} | keys
 
 
+@pytest.mark.parametrize("sets", [RAYCAST, SMALL + ["servo.depth=current"]])
+def test_the_depth_observation_is_in_its_space(sets):
+    with pmvs.gym.ServoEnv(None, set=sets, initial_sampler=SAMPLER, depth=True) as env:
+        assert env.observation_space["depth"].shape == (120, 160)
+        obs, _ = env.reset(seed=3)
+        for _ in range(5):
+            assert env.observation_space.contains(obs)
+            assert obs["depth"].dtype == np.float32 and obs["depth"].max() > 0.3
+            obs, *_ = env.step(env.action_space.sample() * 0.1)
+    with pytest.raises(TypeError, match="depth"):
+        pmvs.gym.ServoEnv(None, set=RAYCAST, depth=1)
+
+
 def test_the_same_seed_gives_the_same_episode():
     def run(seed):
         with pmvs.gym.ServoEnv(None, set=RAYCAST, initial_sampler=SAMPLER,

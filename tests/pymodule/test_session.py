@@ -116,3 +116,31 @@ def test_run_log_arrays_are_typed(tmp_path):
     assert r.log["law_status"].dtype.kind == "U" and r.log["law_status"][0] == "ok"
     assert len(r.log["iteration"]) == r.summary["iterations"] + (
         1 if r.summary["status"] != "max_iterations" else 0)
+
+
+@pytest.mark.parametrize("model", ["raycast", "free_camera"])
+def test_depth_observation_is_the_planes_depth(model):
+    """depth=True: obs["depth"] is the frame's metric depth; at the desired pose the target plane
+    is fronto-parallel at desired.depth_m, so every pixel that sees it reads Z* (docs/domain.md,
+    "Depth"), 5 cm further along the optical axis Z* + 0.05 m, and the same run without depth
+    observes the same image."""
+    sets = SMALL + ["robot.model=" + model]
+    start = {"initial": {"translation_m": [0, 0, 0], "rotation_deg": [0, 0, 0]}}
+    with pmvs.Session(None, set=sets, depth=True) as s:
+        obs, _ = s.reset(options=start)
+        zstar = s.scenario["desired"]["depth_m"]
+        back, _ = s.reset(options={"initial": {"translation_m": [0, 0, 0.05],
+                                               "rotation_deg": [0, 0, 0]}})
+    with pmvs.Session(None, set=sets) as plain:
+        ref, _ = plain.reset(options=start)
+    assert "depth" not in ref
+    d = obs["depth"]
+    assert d.dtype == np.float32 and d.shape == obs["image"].shape == (120, 160)
+    target = obs["image"] > 0.05  # the textured target, bright on the black floor
+    assert target.sum() > 2000
+    assert np.abs(d[target] - zstar).max() < 1e-4 * zstar
+    assert np.array_equal(obs["image"], ref["image"])
+    seen = back["image"] > 0.05
+    assert np.abs(back["depth"][seen] - (zstar + 0.05)).max() < 1e-4 * zstar
+    with pytest.raises(TypeError, match="depth"):
+        pmvs.Session(None, set=sets, depth="yes")
