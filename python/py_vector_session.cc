@@ -131,33 +131,32 @@ class VectorSession {
     py::array_t<bool> terminated(n_), truncated(n_);
     std::vector<RunResult> ended(n_);
     std::vector<const RunResult*> finals(n_, nullptr);
+    double* pr = reward.mutable_data();
+    bool* pterm = terminated.mutable_data();
+    bool* ptrunc = truncated.mutable_data();
+    // The images are the bulk of an observation: each thread converts its own runs' images into
+    // the array allocated here (the camera's size does not change), without the GIL.
+    py::array image = ImageArray();
+    void* pimage = image.mutable_data();
     const ScopedMujocoHandlers mujoco_handlers;
     {
       py::gil_scoped_release nogil;
+      // Each run on its thread: its step, its verdict, its reset when it ended, its image.
       ForEachRun(n_, threads_, [&](int i) {
         ServoSession& s = *runs_[i];
         s.Step(Eigen::Map<const Vector6d>(pv + 6 * i));
-        if (s.done()) ended[i] = s.Finish();
+        pr[i] = -s.command().error_norm;
+        ptrunc[i] = s.done() && s.truncated();
+        pterm[i] = s.done() && !s.truncated();
+        if (s.done()) {
+          ended[i] = s.Finish();
+          finals[i] = &ended[i];
+          s.Reset(Next(i, std::nullopt), opt_);  // run i's own sampler alone
+        }
+        WriteImage(pimage, i);
       });
     }
-    std::vector<Scenario> next(n_);
-    for (int i = 0; i < n_; ++i) {
-      const ServoSession& s = *runs_[i];
-      reward.mutable_data()[i] = -s.command().error_norm;
-      truncated.mutable_data()[i] = s.done() && s.truncated();
-      terminated.mutable_data()[i] = s.done() && !s.truncated();
-      if (s.done()) {
-        finals[i] = &ended[i];
-        next[i] = Next(i, std::nullopt);
-      }
-    }
-    if (std::any_of(finals.begin(), finals.end(), [](const RunResult* f) { return f; })) {
-      py::gil_scoped_release nogil;
-      ForEachRun(n_, threads_, [&](int i) {
-        if (finals[i]) runs_[i]->Reset(next[i], opt_);
-      });
-    }
-    return py::make_tuple(Observations(), reward, terminated, truncated, Infos(finals));
+    return py::make_tuple(Observations(&image), reward, terminated, truncated, Infos(finals));
   }
 
   void Close() {
@@ -171,31 +170,43 @@ class VectorSession {
   int threads() const { return threads_; }
 
  private:
-  py::dict Observations() const {
-    const GrayImage& img0 = runs_[0]->image();
-    const py::ssize_t h = img0.rows(), w = img0.cols();
+  // n x H x W, float32 or uint8 (image_dtype), at the camera's size.
+  py::array ImageArray() const {
+    const py::ssize_t h = base_.camera.height, w = base_.camera.width;
+    return bytes_ ? py::array(py::array_t<std::uint8_t>({py::ssize_t(n_), h, w}))
+                  : py::array(py::array_t<float>({py::ssize_t(n_), h, w}));
+  }
+  // Run i's image into slot i of ImageArray's data; needs no GIL.
+  void WriteImage(void* data, int i) const {
+    const GrayImage& g = runs_[i]->image();
+    const std::ptrdiff_t size = g.size();
+    const float* q = g.data();
+    if (bytes_) {
+      auto* p = static_cast<std::uint8_t*>(data) + i * size;
+      for (std::ptrdiff_t j = 0; j < size; ++j) {
+        p[j] = static_cast<std::uint8_t>(std::lrint(std::clamp(q[j], 0.0f, 255.0f)));
+      }
+    } else {
+      auto* p = static_cast<float*>(data) + i * size;
+      for (std::ptrdiff_t j = 0; j < size; ++j) p[j] = q[j] * (1.0f / 255.0f);
+    }
+  }
+
+  // The stacked observation; `filled`: the images, already written (Step), else written here.
+  py::dict Observations(const py::array* filled = nullptr) const {
     const ServoCommand& c0 = runs_[0]->command();
     const py::ssize_t m = c0.s.size();
     const Eigen::MatrixXd L0 = runs_[0]->law().InteractionMatrix();
     py::dict obs;
-    py::array image = bytes_ ? py::array(py::array_t<std::uint8_t>({py::ssize_t(n_), h, w}))
-                             : py::array(py::array_t<float>({py::ssize_t(n_), h, w}));
+    py::array image = filled ? *filled : ImageArray();
+    if (!filled) {
+      for (int i = 0; i < n_; ++i) WriteImage(image.mutable_data(), i);
+    }
     py::array_t<double> s({py::ssize_t(n_), m}), e({py::ssize_t(n_), m});
     py::array_t<double> L({py::ssize_t(n_), py::ssize_t(L0.rows()), py::ssize_t(L0.cols())});
     py::array_t<double> k({py::ssize_t(n_), py::ssize_t(4)});
     for (int i = 0; i < n_; ++i) {
       const ServoSession& r = *runs_[i];
-      const GrayImage& g = r.image();
-      const float* q = g.data();
-      if (bytes_) {
-        auto* p = static_cast<std::uint8_t*>(image.mutable_data()) + i * h * w;
-        for (py::ssize_t j = 0; j < h * w; ++j) {
-          p[j] = static_cast<std::uint8_t>(std::lrint(std::clamp(q[j], 0.0f, 255.0f)));
-        }
-      } else {
-        auto* p = static_cast<float*>(image.mutable_data()) + i * h * w;
-        for (py::ssize_t j = 0; j < h * w; ++j) p[j] = q[j] * (1.0f / 255.0f);
-      }
       const ServoCommand& c = r.command();
       for (py::ssize_t j = 0; j < m && j < c.s.size(); ++j) {
         s.mutable_data()[i * m + j] = c.s[j];
