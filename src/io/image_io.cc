@@ -1,5 +1,7 @@
 #include "io/image_io.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -98,6 +100,16 @@ void WritePng(const std::string& path, const GrayImage& image) {
 
 void WritePng(const std::string& path, const Gray8Image& image) {
   Encode(path, image.data(), static_cast<int>(image.cols()), static_cast<int>(image.rows()), 1);
+}
+
+void WriteDepthPng(const std::string& path, const DepthImage& depth) {
+  std::vector<std::uint16_t> mm(static_cast<std::size_t>(depth.size()));
+  for (Eigen::Index i = 0; i < depth.size(); ++i) {
+    const double z = depth.data()[i];
+    mm[i] = z > 0 ? static_cast<std::uint16_t>(std::min(65535.0, std::round(z * 1000))) : 0;
+  }
+  WriteFileAtomic(path, EncodePng16(path, mm.data(), static_cast<int>(depth.cols()),
+                                    static_cast<int>(depth.rows())));
 }
 
 void WritePng(const std::string& path, const RgbImage& image) {

@@ -22,5 +22,8 @@ RgbImage ReadTexturePng(const std::string& path);
 void WritePng(const std::string& path, const GrayImage& image);
 void WritePng(const std::string& path, const Gray8Image& image);
 void WritePng(const std::string& path, const RgbImage& image);
+// A depth image (metres) as 16-bit gray PNG in millimetres, rounded to the nearest; 0 where
+// nothing is seen, 65535 for 65.535 m and beyond (docs/outputs.md, depth frames).
+void WriteDepthPng(const std::string& path, const DepthImage& depth);
 
 }  // namespace pmvs

@@ -158,7 +158,9 @@ bool DecodeRaw(PngIo* io, bool rgb8, RawPng* out) {
 }
 
 // C-style, as DecodeRaw; appends the file to *io->out.
-bool EncodeRaw(PngIo* io, const std::uint8_t* pixels, int width, int height, int channels) {
+// bits 8 or 16; 16-bit samples are native std::uint16_t, written big-endian as PNG stores them.
+bool EncodeRaw(PngIo* io, const std::uint8_t* pixels, int width, int height, int channels,
+               int bits) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, io, OnError, OnWarning);
   if (png == nullptr) {
     std::snprintf(io->message, sizeof io->message, "cannot create a libpng writer");
@@ -180,13 +182,15 @@ bool EncodeRaw(PngIo* io, const std::uint8_t* pixels, int width, int height, int
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
   png_set_compression_level(png, Z_BEST_SPEED);
   png_set_compression_strategy(png, Z_RLE);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), bits,
                channels == 1 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
+  const std::uint16_t one = 1;
+  if (bits == 16 && *reinterpret_cast<const std::uint8_t*>(&one) == 1) png_set_swap(png);
   rows = static_cast<png_bytep*>(std::malloc(sizeof(png_bytep) * (height > 0 ? height : 1)));
   if (rows == nullptr) png_error(png, "out of memory");
-  const std::size_t stride = static_cast<std::size_t>(width) * channels;
+  const std::size_t stride = static_cast<std::size_t>(width) * channels * (bits / 8);
   for (int y = 0; y < height; ++y) rows[y] = const_cast<png_bytep>(pixels + y * stride);
   png_write_image(png, rows);
   png_write_end(png, info);
@@ -230,7 +234,18 @@ std::string EncodePng(const std::string& path, const std::uint8_t* pixels, int w
   std::string out;
   PngIo io;
   io.out = &out;
-  if (!EncodeRaw(&io, pixels, width, height, channels))
+  if (!EncodeRaw(&io, pixels, width, height, channels, 8))
+    throw InputError(path + ": cannot encode PNG: " + io.message);
+  return out;
+}
+
+std::string EncodePng16(const std::string& path, const std::uint16_t* samples, int width,
+                        int height) {
+  if (width <= 0 || height <= 0) throw InputError(path + ": cannot encode PNG: empty image");
+  std::string out;
+  PngIo io;
+  io.out = &out;
+  if (!EncodeRaw(&io, reinterpret_cast<const std::uint8_t*>(samples), width, height, 1, 16))
     throw InputError(path + ": cannot encode PNG: " + io.message);
   return out;
 }

@@ -26,6 +26,10 @@ DecodedImage DecodePng(const std::string& path, const std::string& bytes, PngRea
 std::string EncodePng(const std::string& path, const std::uint8_t* pixels, int width, int height,
                       int channels);
 
+// Encodes 16-bit gray rows (native std::uint16_t samples), with the same settings.
+std::string EncodePng16(const std::string& path, const std::uint16_t* samples, int width,
+                        int height);
+
 // The libpng version this program runs with.
 std::string PngLibraryVersion();
 

@@ -32,7 +32,7 @@ std::string FramePath(const std::string& dir, const char* stem, int i) {
 }  // namespace
 
 const char* const RunRecorder::kRunFiles[] = {"log.csv",     "summary.json", "desired.png",
-                                              "initial.png", "final.png",    "final_diff.png",
+                                              "initial.png", "final.png",    "final_diff.png", "desired_depth.png",
                                               "frames",      "report"};
 
 std::string RunRecorder::CheckOutput(const std::string& dir, const RunOptions& opt,
@@ -91,20 +91,25 @@ RunRecorder::RunRecorder(const Scenario& sc, const RunOptions& opt, const std::s
 }
 
 void RunRecorder::Taught(const GrayImage& desired, const std::vector<std::string>& names,
-                         const std::vector<std::string>& diagnostics) {
+                         const std::vector<std::string>& diagnostics,
+                         const DepthImage* desired_depth) {
   desired_ = desired;
   if (opt_.write_frames) WritePng(dir_ + "/desired.png", desired);
+  if (WantsDepth() && desired_depth) WriteDepthPng(dir_ + "/desired_depth.png", *desired_depth);
   log_ = std::make_unique<RunLog>(opt_.write_files ? dir_ + "/log.csv" : "", names, diagnostics);
   if (opt_.keep_log) log_->KeepRows();
 }
 
-void RunRecorder::Images(int it, const GrayImage& img) {
+bool RunRecorder::WantsDepth() const { return opt_.write_frames && sc_.output.depth_frames; }
+
+void RunRecorder::Images(int it, const GrayImage& img, const DepthImage* depth) {
   if (!opt_.write_frames) return;
   if (it == 0) WritePng(dir_ + "/initial.png", img);
   const bool video = overview_ && it % video_every_ == 0;
   if ((sc_.output.frame_every > 0 && it % sc_.output.frame_every == 0) || video) {
     WritePng(FramePath(dir_, "frame", it), img);
     if (sc_.output.save_diff) WritePng(FramePath(dir_, "diff", it), AbsDiff(img, desired_));
+    if (WantsDepth() && depth) WriteDepthPng(FramePath(dir_, "depth", it), *depth);
   }
   if (video) {
     WritePng(FramePath(dir_, "overview", it), plant_.RenderOverview());

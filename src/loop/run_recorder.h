@@ -21,7 +21,7 @@ class RunRecorder {
   using Clock = std::chrono::steady_clock;
 
   // The files and folders a run owns in its output folder (README, "Outputs").
-  static const char* const kRunFiles[8];
+  static const char* const kRunFiles[9];
   // Checks that the output folder (and frames/) can be written and that none of kRunFiles, nor
   // run.log, nor an entry of frames/ or report/, is a symbolic link. A folder that holds any of
   // kRunFiles (frames/ when not empty) holds another run: refused, or with `overwrite` emptied of
@@ -31,9 +31,13 @@ class RunRecorder {
               ServoPlant& plant);
   // After teaching: desired.png, and the log.csv header for the law's features and diagnostics.
   void Taught(const GrayImage& desired, const std::vector<std::string>& feature_names,
-              const std::vector<std::string>& diagnostic_names);
-  // The images of frame `it` (the law's input).
-  void Images(int it, const GrayImage& image);
+              const std::vector<std::string>& diagnostic_names,
+              const DepthImage* desired_depth = nullptr);
+  // The images of frame `it` (the law's input), and its depth when rendered.
+  void Images(int it, const GrayImage& image, const DepthImage* depth = nullptr);
+  // Whether the recorder writes depth frames (output.depth_frames with frames written): the
+  // session then renders the depth of every frame and of the desired view.
+  bool WantsDepth() const;
   // One log.csv row, and the robot's facts of the frame (rec.tracking_error etc.).
   void Row(const FrameRecord& rec, const FrameMotion* motion);
   // Wall-clock split of one frame: render, law, robot motion.

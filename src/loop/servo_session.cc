@@ -134,9 +134,10 @@ void Teach(State& r, const TaughtView* seen = nullptr) {
   w.PlaceCamera(r.w_T_des);
   w.ApplyTeachPerturbations(*r.perturb);
   const DepthNeeds needs = r.law->DepthNeeded();
-  if (seen && (!needs.at_teach || seen->depth.size())) {
+  const bool depth = needs.at_teach || r.recorder.WantsDepth();
+  if (seen && (!depth || seen->depth.size())) {
     r.taught = *seen;
-  } else if (needs.at_teach) {
+  } else if (depth) {
     w.RenderGrayDepth(&r.taught.desired, &r.taught.depth);
   } else {
     r.taught.desired = w.RenderGray();
@@ -148,7 +149,8 @@ void Teach(State& r, const TaughtView* seen = nullptr) {
   r.law->Teach(desired, r.k_ctl,
                TaughtDepth(plane_des, needs.at_teach ? &r.taught.depth : nullptr));
   w.PlaceCamera(r.w_T_init);
-  r.recorder.Taught(desired, r.law->FeatureNames(), r.law->DiagnosticNames());
+  r.recorder.Taught(desired, r.law->FeatureNames(), r.law->DiagnosticNames(),
+                    r.taught.depth.size() ? &r.taught.depth : nullptr);
   for (const std::string& warning : r.law->Warnings()) {
     std::fprintf(stderr, "pmvs: warning: %s\n", warning.c_str());
   }
@@ -161,7 +163,7 @@ void Observe(State& r, int it) {
   r.it = it;
   r.t0 = Clock::now();
   w.ApplyWorldPerturbations(*r.perturb);
-  if (r.law->DepthNeeded().per_frame || r.opt.render_depth) {
+  if (r.law->DepthNeeded().per_frame || r.opt.render_depth || r.recorder.WantsDepth()) {
     GrayImage gray;
     w.RenderGrayDepth(&gray, &r.depth);
     r.image = r.perturb->ProcessImage(std::move(gray), it);
@@ -190,7 +192,7 @@ void Observe(State& r, int it) {
   rec.pose = ComputePoseError(r.w_T_des, w.CameraPose());
   rec.border_touch = TouchesBorder(r.image, r.sc.servo.border.margin_px);
   rec.joint_limit = r.arrived.joint_limit;
-  r.recorder.Images(it, r.image);
+  r.recorder.Images(it, r.image, r.depth.size() ? &r.depth : nullptr);
 
   FrameFacts facts;
   facts.cmd = &r.cmd;

@@ -59,6 +59,9 @@ struct OutputConfig {
   std::string dir;       // default "runs/<name>", relative to the working directory
   int frame_every = 10;  // save every n-th frame; 0 = only initial, desired and final
   bool save_diff = true;
+  // frames/depth_%05d.png beside each saved frame, and desired_depth.png: the metric depth as
+  // 16-bit PNG in millimetres (io/image_io.h, WriteDepthPng).
+  bool depth_frames = false;
   bool report = false;
   bool overwrite = false;  // replace the outputs of an earlier run in dir (else refused)
 };

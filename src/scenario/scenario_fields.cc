@@ -61,6 +61,7 @@ void Fields(FieldVisitor& v, OutputConfig& o) {
   });
   v.Int("frame_every", o.frame_every, 0, INT_MAX);
   v.Bool("save_diff", o.save_diff);
+  v.Bool("depth_frames", o.depth_frames);
   v.Bool("report", o.report);
   v.Bool("overwrite", o.overwrite);
 }

@@ -8,8 +8,14 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
 #include "core/plane_warp.h"
+#include "io/png_codec.h"
 #include "loop/servo_plant.h"
+#include "loop/servo_run.h"
+#include "run_support.h"
 #include "scenario/scenario.h"
 #include "scenario/scenario_poses.h"
 
@@ -95,6 +101,51 @@ TEST(PlantDepth, TheMujocoPlantsReadNothingSeenAsZero) {
   EXPECT_GT(none, 0);
   EXPECT_TRUE(((depth.array() == 0.0f) || (depth.array() > 0.0f)).all());
   EXPECT_TRUE(depth.allFinite());
+}
+
+DecodedImage ReadPng(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  return DecodePng(path, bytes.str(), PngRead::kUnchanged);
+}
+
+// output.depth_frames: desired_depth.png and frames/depth_NNNNN.png, 16-bit millimetres, equal to
+// the plant's depth of the same pose rounded to the nearest millimetre.
+TEST(PlantDepth, DepthFramesAreTheDepthInMillimetres) {
+  const Scenario sc = LoadDefaultScenario(
+      {"robot.model=raycast", "camera.width=160", "camera.height=120",
+       "output.depth_frames=true", "output.frame_every=3", "servo.max_iterations=4"});
+  RunOptions o;
+  o.out_dir = test::ScratchDir("depth_frames");
+  o.progress = false;
+  RunServo(sc, o);
+  std::unique_ptr<ServoPlant> p = MakeServoPlant(sc);
+  for (const char* which : {"desired", "initial"}) {
+    p->PlaceCamera(p->world_T_target() * (std::string(which) == "desired"
+                                              ? DesiredTargetPose(sc)
+                                              : InitialTargetPose(sc))
+                                             .inverse());
+    GrayImage gray;
+    DepthImage depth;
+    p->RenderGrayDepth(&gray, &depth);
+    const DecodedImage png = ReadPng(o.out_dir + (std::string(which) == "desired"
+                                                      ? "/desired_depth.png"
+                                                      : "/frames/depth_00000.png"));
+    ASSERT_EQ(png.depth, 16);
+    ASSERT_EQ(png.channels, 1);
+    ASSERT_EQ(png.width, 160);
+    ASSERT_EQ(png.height, 120);
+    int off = 0;
+    for (int v = 0; v < 120; ++v)
+      for (int u = 0; u < 160; ++u)
+        off += static_cast<long>(png.Sample(u, v, 0)) != std::lround(1000.0 * depth(v, u));
+    std::printf("[depth] %s depth PNG: centre %u mm, %d pixels off the rounded depth\n", which,
+                png.Sample(80, 60, 0), off);
+    EXPECT_EQ(off, 0) << which;
+  }
+  std::ifstream third(o.out_dir + "/frames/depth_00003.png");
+  EXPECT_TRUE(third.good());
 }
 
 }  // namespace
