@@ -7,7 +7,10 @@
 // the current pose is the desired one moved by dT = [2, -1.5, 8] cm, dR = [3, -2, 6] deg.
 // Also the extended mixture's Jacobian refresh (once per 10 % change of the spread) and its
 // first step, which computes it. Target (docs/benchmarks.md): each new law's step at most twice
-// the luminance law's.
+// the luminance law's. With a depth per pixel (servo.depth, docs/domain.md "Depth"): each
+// interaction matrix from the plane and from the plane's depth image (interaction/LAW/plane and
+// /depth_map: luminance's L, the mixture's jet, dom's L, the moments' jets by eq. (29) and dense),
+// and the laws' steps with servo.depth current (the frame's depth image, L made every frame).
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,7 +20,12 @@
 #include "control/servo_law.h"
 #include "core/plane_warp.h"
 #include "core/pose.h"
+#include "features/dense_moment_jets.h"
 #include "features/gaussian_mixture.h"
+#include "features/luminance.h"
+#include "features/orthogonal_moments.h"
+#include "moments/moment_jets.h"
+#include "moments/moments.h"
 #include "io/image_io.h"
 #include "io/share_dir.h"
 #include "scenario/scenario.h"
@@ -31,6 +39,7 @@ struct Images {
   Intrinsics k;
   Plane plane;
   GrayImage desired, current;
+  DepthImage desired_depth, current_depth;  // the plane's Z at each pixel
   Images() {
     const double fy = (sc.camera.height / 2.0) / std::tan(sc.camera.fovy_deg * M_PI / 360);
     k = Intrinsics{fy, fy, (sc.camera.width - 1) / 2.0, (sc.camera.height - 1) / 2.0};
@@ -46,6 +55,14 @@ struct Images {
     desired = WarpPlane(tex, sc.target.size_m, d, k, o);
     current = WarpPlane(tex, sc.target.size_m, c, k, o);
     plane = PlaneFromPose(d);
+    desired_depth = Depth(plane);
+    current_depth = Depth(PlaneFromPose(c));
+  }
+  DepthImage Depth(const Plane& p) const {
+    DepthImage Z(sc.camera.height, sc.camera.width);
+    for (int v = 0; v < Z.rows(); ++v)
+      for (int u = 0; u < Z.cols(); ++u) Z(v, u) = static_cast<float>(1 / p.InverseDepth(k.x(u), k.y(v)));
+    return Z;
   }
 };
 
@@ -58,10 +75,12 @@ void BM_LawStep(benchmark::State& state, std::vector<std::string> sets) {
   const Images& im = Shared();
   const Scenario sc = LoadDefaultScenario(sets);
   std::unique_ptr<ServoLaw> law = MakeServoLaw(sc.servo);
-  law->Teach(im.desired, im.k, im.plane);
+  law->Teach(im.desired, im.k, TaughtDepth(im.plane, &im.desired_depth));
   ServoFrame f;
   f.image = &im.current;
   f.k = im.k;
+  f.true_plane = PlaneFromPose(Eigen::Isometry3d::Identity());
+  f.depth = &im.current_depth;
   law->Step(f);  // the first frame (the extended mixture computes its Jacobian there)
   for (auto _ : state) {
     const ServoCommand c = law->Step(f);  // f.t fixed: the spread stays where it is
@@ -101,6 +120,54 @@ void BM_MixtureJet(benchmark::State& state) {
 }
 BENCHMARK(BM_MixtureJet)->Name("pgm_jacobian_refresh/lambda_px")->Arg(6)->Arg(30)->Unit(benchmark::kMillisecond);
 
+// One interaction matrix of the desired image, from the plane or from its depth image.
+template <class F>
+void BM_Interaction(benchmark::State& state, F f) {
+  const Images& im = Shared();
+  for (auto _ : state) benchmark::DoNotOptimize(f(im, state.range(0) == 1));
+}
+
+const bool kInteractions = [] {
+  auto reg = [](const std::string& name, auto f) {
+    for (int map = 0; map < 2; ++map) {
+      benchmark::RegisterBenchmark(("interaction/" + name + (map ? "/depth_map" : "/plane")).c_str(),
+                                   BM_Interaction<decltype(f)>, f)
+          ->Arg(map)->Unit(benchmark::kMillisecond);
+    }
+  };
+  reg("luminance", [](const Images& im, bool map) {
+    return map ? ComputeLuminance(im.desired, im.k, InverseDepth(im.desired_depth), 10).L.sum()
+               : ComputeLuminance(im.desired, im.k, im.plane, 10).L.sum();
+  });
+  reg("pgm", [](const Images& im, bool map) {
+    static const MixtureGrid g = MakeMixtureGrid(640, 480, 10, MixtureGridStep(6.4));
+    static MixtureWorkspace ws;
+    return map ? ComputeMixtureJet(im.desired, im.k, InverseDepth(im.desired_depth), 6.4, g, ws).L.sum()
+               : ComputeMixtureJet(im.desired, im.k, im.plane, 6.4, g, ws).L.sum();
+  });
+  reg("dom_hahn_order8", [](const Images& im, bool map) {
+    static const DomGrid g = MakeDomGrid(640, 480, 10);
+    static const DomBasis basis = [] {
+      const Images& i = Shared();
+      DomAxisParameters qx, qy;
+      const DomImageStats st = ComputeDomImageStats(i.desired, g);
+      PlaceDomParameters(DomFamily::kHahn, st, st, g, qx, qy);
+      return MakeDomBasis(DomFamily::kHahn, g, 10, qx, qy);
+    }();
+    if (map) return DomInteractionPerPixel(im.desired, im.k, basis, InverseDepth(im.desired_depth), 8).sum();
+    // The plane's form needs the gradient's projection, as the law computes it for L.
+    return DomInteraction(ProjectDom(im.desired, im.k, basis, true), basis, im.k, im.plane, 8).sum();
+  });
+  reg("moments", [](const Images& im, bool map) {
+    MomentOptions o;
+    o.order = 4;
+    const Moments m = ComputeMoments(im.desired, im.k, o);
+    return map ? DenseMomentJets(m, im.desired, im.k, InverseDepth(im.desired_depth), 1 / 255.0, 3)(1, 1).L.sum()
+               : ComputeMomentJets(m, im.plane)(1, 1).L.sum();
+  });
+  return true;
+}();
+
 const bool kRegistered = [] {
   const std::vector<std::pair<std::string, std::vector<std::string>>> laws = {
       {"moments", {"servo.law=moments"}},
@@ -123,6 +190,14 @@ const bool kRegistered = [] {
   };
   for (const auto& [name, sets] : laws) {
     benchmark::RegisterBenchmark(("law_step/" + name).c_str(), BM_LawStep, sets)
+        ->Unit(benchmark::kMillisecond);
+  }
+  // servo.depth current: the frame's depth image, every L made at every frame.
+  for (const auto& [name, sets] : laws) {
+    if (name.find("order8") != std::string::npos || name.find("first") != std::string::npos) continue;
+    std::vector<std::string> depth = sets;
+    depth.push_back("servo.depth=current");
+    benchmark::RegisterBenchmark(("law_step_depth_current/" + name).c_str(), BM_LawStep, depth)
         ->Unit(benchmark::kMillisecond);
   }
   return true;

@@ -1,13 +1,17 @@
-// Hahn moments with the public implementation's polarity (servo.dom.polarity: inverted,
-// docs/direct_laws.md, "Polarity") from two poses of the domain_dom campaign where pmvs's direct
-// polarity stalls far from the goal: poses 201 and 305 of scenarios/campaigns/domain_dom.yaml,
-// its free_camera_hahn variant exactly as the campaign runs it (the same overrides, pose text and
-// success tolerance, docs/domain_dom/results.csv's `pose` column), then with the polarity
-// inverted. Direct must fail there as the campaign recorded (more than 100 mm off), inverted must
-// arrive within the campaign's 1 mm and 0.1 deg, judged on the simulator's camera pose.
+// Hahn moments with the public implementation's polarity (servo.dom.polarity: inverted, the
+// default; docs/direct_laws.md, "Polarity") from two poses of the domain_dom campaign where the
+// direct polarity with pmvs's preset stalled far from the goal (docs/domain_dom/before/): poses 201
+// and 305 of scenarios/campaigns/domain_dom.yaml, its free_camera_hahn and free_camera_hahn_direct
+// variants exactly as the campaign runs them (the same overrides, pose text and success
+// tolerance, docs/domain_dom/results.csv's `pose` column). Inverted must arrive within the
+// campaign's 1 mm and 0.1 deg, judged on the simulator's camera pose; both runs must end as the
+// committed campaign's rows say.
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -19,31 +23,51 @@
 namespace pmvs {
 namespace {
 
+// docs/domain_dom/results.csv's status of (pose, variant).
+std::string CommittedStatus(int pose, const std::string& variant) {
+  std::ifstream in(test::SourcePath("docs/domain_dom/results.csv"));
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> head;
+  std::stringstream hs(line);
+  for (std::string c; std::getline(hs, c, ',');) head.push_back(c);
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::map<std::string, std::string> row;
+    size_t i = 0;
+    for (std::string c; std::getline(ss, c, ',') && i < head.size(); ++i) row[head[i]] = c;
+    if (row["pose"] == std::to_string(pose) && row["variant"] == variant) return row["status"];
+  }
+  return "";
+}
+
 class DomPolarityRun : public ::testing::TestWithParam<int> {};
 
-TEST_P(DomPolarityRun, InvertedHahnArrivesWhereDirectStalls) {
+TEST_P(DomPolarityRun, InvertedHahnArrivesWhereDirectStalled) {
   const int pose = GetParam();
   const campaign::CampaignConfig c =
       campaign::LoadCampaign(test::SourcePath("scenarios/campaigns/domain_dom.yaml"));
-  const campaign::RunSpec* run = nullptr;
+  test::RunOutcome out[2];
+  const char* variants[2] = {"free_camera_hahn", "free_camera_hahn_direct"};
   const std::vector<campaign::RunSpec> runs = campaign::PlanRuns(c);
-  for (const campaign::RunSpec& r : runs) {
-    if (r.pose.index == pose && c.variants[r.variant].name == "free_camera_hahn") run = &r;
+  for (int k = 0; k < 2; ++k) {
+    const campaign::RunSpec* run = nullptr;
+    for (const campaign::RunSpec& r : runs) {
+      if (r.pose.index == pose && c.variants[r.variant].name == variants[k]) run = &r;
+    }
+    ASSERT_NE(run, nullptr) << variants[k];
+    std::vector<std::string> sets = campaign::RunSets(c, *run);
+    sets.push_back("output.frame_every=0");
+    out[k] = test::RunQuiet(LoadScenario(c.base_path, sets),
+                            std::string("dom_") + variants[k] + "_" + std::to_string(pose));
+    std::printf("[dom] pose %d (dT %s m, dR %s deg), %s: %s after %d frames, %.4f mm, %.5f deg "
+                "(the campaign: %s)\n",
+                pose, run->pose.dT_text.c_str(), run->pose.dR_text.c_str(), variants[k],
+                out[k].status.c_str(), out[k].iterations, out[k].t_mm.norm(), out[k].r_deg.norm(),
+                CommittedStatus(pose, variants[k]).c_str());
+    EXPECT_EQ(out[k].status, CommittedStatus(pose, variants[k])) << variants[k];
   }
-  ASSERT_NE(run, nullptr);
-  std::vector<std::string> sets = campaign::RunSets(c, *run);
-  sets.push_back("output.frame_every=0");
-  const test::RunOutcome direct =
-      test::RunQuiet(LoadScenario(c.base_path, sets), "dom_direct_" + std::to_string(pose));
-  sets.push_back("servo.dom.polarity=inverted");
-  const test::RunOutcome inverted =
-      test::RunQuiet(LoadScenario(c.base_path, sets), "dom_inverted_" + std::to_string(pose));
-  std::printf("[dom] pose %d (dT %s m, dR %s deg): direct %s after %d frames, %.1f mm; inverted "
-              "%s after %d frames, %.4f mm, %.5f deg\n",
-              pose, run->pose.dT_text.c_str(), run->pose.dR_text.c_str(), direct.status.c_str(),
-              direct.iterations, direct.t_mm.norm(), inverted.status.c_str(), inverted.iterations,
-              inverted.t_mm.norm(), inverted.r_deg.norm());
-  EXPECT_GT(direct.t_mm.norm(), 100.0);
+  const test::RunOutcome& inverted = out[0];
   EXPECT_TRUE(inverted.status == "converged" || inverted.status == "settled") << inverted.status;
   EXPECT_LT(inverted.t_mm.norm(), c.success.translation_mm);
   EXPECT_LT(inverted.r_deg.norm(), c.success.rotation_deg);
