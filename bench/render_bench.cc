@@ -1,5 +1,6 @@
 // Render cost at 640x480 without MSAA: (a) the bare MuJoCo loop (mjv_updateScene + mjr_render +
-// mjr_readPixels) and (b) the pmvs pipeline (the same plus row flip and gray conversion).
+// mjr_readPixels) and (b) the pmvs pipeline (the same plus row flip and gray conversion), with
+// and without the metric depth of the same render.
 // The backend comes from PMVS_GL (osmesa or egl): MuJoCo binds its GL functions once per
 // process, so run the binary once per backend (docs/testbed.md). LP_NUM_THREADS is set to 2
 // unless the caller set it (gl_context.h); the value used is reported in the counters.
@@ -66,6 +67,19 @@ void BM_PipelineGray(benchmark::State& state) {
   Label(state);
 }
 
+// The same with the metric depth from the same render (servo.depth, docs/domain.md "Depth"):
+// MuJoCo's depth buffer read back and converted to metres.
+void BM_PipelineGrayDepth(benchmark::State& state) {
+  Setup& s = Shared();
+  GrayImage g;
+  DepthImage d;
+  for (auto _ : state) {
+    s.renderer->RenderGrayDepth(s.scene.data.get(), s.scene.camera_id, &g, &d);
+    benchmark::DoNotOptimize(d.data());
+  }
+  Label(state);
+}
+
 void BM_PipelineRgbThenGray(benchmark::State& state) {
   Setup& s = Shared();
   for (auto _ : state) {
@@ -77,6 +91,7 @@ void BM_PipelineRgbThenGray(benchmark::State& state) {
 
 BENCHMARK(BM_BareMujocoLoop)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();
 BENCHMARK(BM_PipelineGray)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();
+BENCHMARK(BM_PipelineGrayDepth)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();
 BENCHMARK(BM_PipelineRgbThenGray)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();
 
 }  // namespace

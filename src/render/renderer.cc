@@ -176,17 +176,21 @@ void Renderer::RenderGrayDepth(const mjData* d, int camera_id, GrayImage* gray, 
     }
   }
   if (depth == nullptr) return;
-  // OpenGL depth buffer d in [0,1] -> eye depth: z = 2 n f / (f + n - (2 d - 1)(f - n)); d = 1,
-  // the cleared far plane, is no return: 0 (servo_plant.h, RenderGrayDepth).
-  const double n = model_->vis.map.znear * model_->stat.extent;
-  const double f = model_->vis.map.zfar * model_->stat.extent;
+  // OpenGL depth buffer d in [0,1] -> eye depth: z = 2 n f / (f + n - (2 d - 1)(f - n)), written
+  // z = n f / (f (1 - d) + n d): 1 - d is exact in float for d >= 1/2, so the far range, where d
+  // nears 1, loses nothing to cancellation. d = 1, the cleared far plane, is no return: 0
+  // (servo_plant.h, RenderGrayDepth).
+  const float n = static_cast<float>(model_->vis.map.znear * model_->stat.extent);
+  const float f = static_cast<float>(model_->vis.map.zfar * model_->stat.extent);
+  const float nf = n * f;
   depth->resize(h, w);
   for (int v = 0; v < h; ++v) {
     const float* src = depth_.data() + static_cast<size_t>(h - 1 - v) * w;
     float* dst = depth->data() + static_cast<size_t>(v) * w;
     for (int u = 0; u < w; ++u) {
-      const double ndc = 2.0 * src[u] - 1.0;
-      dst[u] = src[u] >= 1.0f ? 0.0f : static_cast<float>(2.0 * n * f / (f + n - ndc * (f - n)));
+      const float d = src[u];
+      const float z = nf / (f * (1.0f - d) + n * d);
+      dst[u] = d < 1.0f ? z : 0.0f;
     }
   }
 }
