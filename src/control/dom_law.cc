@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "control/dense_step.h"
+#include "control/law_checks.h"
 #include "control/servo_law.h"
 #include "control/twist_solver.h"
 #include "core/error.h"
@@ -170,12 +171,7 @@ class DomLaw : public ServoLaw {
     const DenseImageFacts facts = CompareImages(*f.image, desired_, p_.border_px, f.k);
     out.error_norm = facts.rms;
     out.m00 = facts.m00;
-    if (!(facts.m00 >= config_.lost_m00_fraction * m00_star_)) {
-      out.status = LawStatus::kTargetLost;
-      out.message = "m00 = " + std::to_string(facts.m00) + " < " +
-                    std::to_string(config_.lost_m00_fraction) + " m00*";
-      return out;
-    }
+    if (!TargetVisible(facts.m00, m00_star_, config_.lost_m00_fraction, out)) return out;
     mse_.push_back(facts.rms * facts.rms);
     const int order = Order();
     // The image the moments are taken of: I, or 255 - I (on [0, 1]: 1 - I / 255).
@@ -220,20 +216,9 @@ class DomLaw : public ServoLaw {
     out.s = Logged(order, qx, qy);
     out.s_star = out.s;
     out.e = Eigen::VectorXd::Zero(out.s.size());
-    if (!e.allFinite() || !L.allFinite()) {
-      out.status = LawStatus::kNonFinite;
-      out.message = "non-finite moments or interaction matrix";
-      return out;
-    }
+    if (!AllFinite(e, L, "moments or interaction matrix", out)) return out;
     const TwistSolution sol = SolveTwist(L, e, mask_, p_.gain);
-    out.condition = sol.condition;
-    if (sol.singular) {
-      out.status = LawStatus::kSingular;
-      out.message = "moments' interaction matrix singular (condition " +
-                    std::to_string(sol.condition) + ")";
-      return out;
-    }
-    out.v = sol.v;
+    if (!AcceptTwist(sol, "moments' interaction matrix", out)) return out;
     Stall();
     return out;
   }

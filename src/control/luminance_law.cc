@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "control/dense_step.h"
+#include "control/law_checks.h"
 #include "control/servo_law.h"
 #include "control/twist_solver.h"
 #include "core/error.h"
@@ -103,11 +104,7 @@ ServoCommand LuminanceLaw::Step(const ServoFrame& f) {
   const Eigen::VectorXd e = s - s_star_;
   out.error_norm = std::sqrt(e.squaredNorm() / e.size()) / 255.0;
   out.m00 = s.sum();
-  if (!e.allFinite()) {
-    out.status = LawStatus::kNonFinite;
-    out.message = "non-finite intensities";
-    return out;
-  }
+  if (!AllFinite(e, Eigen::MatrixXd(), "intensities", out)) return out;
   const bool lm = p_.method == LuminanceMethod::kLevenbergMarquardt;
   const double mu = !lm ? 0.0 : (iterations_ < p_.switch_iteration ? p_.mu_initial : p_.mu_final);
   ++iterations_;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "control/law_checks.h"
 #include "control/twist_solver.h"
 #include "core/dark_background.h"
 #include "core/error.h"
@@ -169,12 +170,7 @@ ServoCommand MomentFeatureLaw::Step(const ServoFrame& f) {
   out.m00 = m(0, 0);
   out.s_star = s_star_.s;
   const double visible = VisibleArea(*image, f.k, m);
-  if (!(visible >= config_.lost_m00_fraction * visible_star_)) {
-    out.status = LawStatus::kTargetLost;
-    out.message = "m00 = " + std::to_string(visible) + " < " +
-                  std::to_string(config_.lost_m00_fraction) + " m00*";
-    return out;
-  }
+  if (!TargetVisible(visible, visible_star_, config_.lost_m00_fraction, out)) return out;
   const bool need_current = config_.interaction != Interaction::kDesired;
   FeatureInput in;
   if (config_.depth == DepthMode::kPlane || !need_current) {
@@ -212,19 +208,9 @@ ServoCommand MomentFeatureLaw::Step(const ServoFrame& f) {
   if (config_.interaction == Interaction::kCurrent) L = s.L;
   else if (config_.interaction == Interaction::kMean) L = 0.5 * (s.L + s_star_.L);
   else L = s_star_.L;
-  if (!out.e.allFinite() || !L.allFinite()) {
-    out.status = LawStatus::kNonFinite;
-    out.message = "non-finite features or interaction matrix";
-    return out;
-  }
+  if (!AllFinite(out.e, L, "features or interaction matrix", out)) return out;
   const TwistSolution sol = SolveTwist(L, out.e, mask_, ServoGain(config_, out.error_norm));
-  out.condition = sol.condition;
-  if (sol.singular) {
-    out.status = LawStatus::kSingular;
-    out.message = "interaction matrix singular (condition " + std::to_string(sol.condition) + ")";
-    return out;
-  }
-  out.v = sol.v;
+  if (!AcceptTwist(sol, "interaction matrix", out)) return out;
   out.phase = Phase();
   return out;
 }

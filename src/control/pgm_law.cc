@@ -20,6 +20,7 @@
 #include <optional>
 
 #include "control/dense_step.h"
+#include "control/law_checks.h"
 #include "control/servo_law.h"
 #include "control/twist_solver.h"
 #include "core/error.h"
@@ -120,12 +121,7 @@ class PgmLaw : public ServoLaw {
     out.s = Eigen::VectorXd::Constant(1, lambda_);
     out.s_star = Eigen::VectorXd::Constant(1, lambda_final_);
     out.e = out.s - out.s_star;
-    if (!(facts.m00 >= config_.lost_m00_fraction * m00_star_)) {
-      out.status = LawStatus::kTargetLost;
-      out.message = "m00 = " + std::to_string(facts.m00) + " < " +
-                    std::to_string(config_.lost_m00_fraction) + " m00*";
-      return out;
-    }
+    if (!TargetVisible(facts.m00, m00_star_, config_.lost_m00_fraction, out)) return out;
     // The grid follows the spread, on the points of the final spread's grid.
     const int m = std::max(1, MixtureGridStep(lambda_) / fine_.step);
     const MixtureGrid grid =
@@ -135,11 +131,7 @@ class PgmLaw : public ServoLaw {
     for (int r = 0; r < grid.rows; ++r)
       for (int c = 0; c < grid.cols; ++c)
         e(r * grid.cols + c) = G_(r * grid.cols + c) - G_star_fine_(r * m * fine_.cols + c * m);
-    if (!e.allFinite()) {
-      out.status = LawStatus::kNonFinite;
-      out.message = "non-finite mixture";
-      return out;
-    }
+    if (!AllFinite(e, Eigen::MatrixXd(), "mixture", out)) return out;
     UpdateJacobian(f, grid);
     const double mu = iterations_ < p_.switch_iteration ? p_.mu_initial : p_.mu_final;
     ++iterations_;
