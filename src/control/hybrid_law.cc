@@ -8,10 +8,14 @@
 
 namespace pmvs {
 
-std::unique_ptr<ServoLaw> MakeMomentsLaw(const ServoConfig& config);
-std::unique_ptr<ServoLaw> MakeLuminanceLaw(const ServoConfig& config);
-
 namespace {
+
+// A part of the hybrid law: the registered law of that name, with the same configuration.
+std::unique_ptr<ServoLaw> Part(const ServoConfig& c, const char* law) {
+  ServoConfig part = c;
+  part.law = law;
+  return MakeServoLaw(part);
+}
 
 // servo.hybrid (the luminance phase reads servo.luminance, the luminance law's block).
 struct HybridParams {
@@ -28,9 +32,9 @@ class HybridLaw : public ServoLaw {
  public:
   explicit HybridLaw(const ServoConfig& c)
       : p_(c.law_params.Get<HybridParams>()),
-        moments_(MakeMomentsLaw(c)),
-        luminance_(MakeLuminanceLaw(c)) {
-    if (p_.switch_image_error > 0) probe_ = MakeLuminanceLaw(c);
+        moments_(Part(c, "moments")),
+        luminance_(Part(c, "luminance")) {
+    if (p_.switch_image_error > 0) probe_ = Part(c, "luminance");
   }
 
   void Teach(const GrayImage& desired, const Intrinsics& k, const TaughtDepth& depth) override {
