@@ -7,7 +7,10 @@
 // on the calling thread (their GL context belongs to one thread, and llvmpipe already renders
 // each frame on its own threads).
 #include <algorithm>
+#include <condition_variable>
 #include <exception>
+#include <functional>
+#include <mutex>
 #include <memory>
 #include <optional>
 #include <thread>
@@ -22,27 +25,83 @@
 namespace pmvs::python {
 namespace {
 
-// f(i) for i in [0, n), run i on thread i % threads; the first exception is rethrown here.
-template <class F>
-void ForEachRun(int n, int threads, const F& f) {
-  std::vector<std::exception_ptr> errors(n);
-  const auto work = [&](int t) {
-    for (int i = t; i < n; i += threads) {
+// The threads that step the runs, made once and kept for the VectorSession's life: thread t
+// (the caller is thread 0) always takes runs t, t + threads, ..., so that each run's memory stays
+// with one thread. (Threads made anew at every step ran the same work 1.5 times slower in a
+// process that had run a VectorSession before.)
+class RunThreads {
+ public:
+  explicit RunThreads(int threads) : threads_(threads) {
+    for (int t = 1; t < threads_; ++t) pool_.emplace_back([this, t] { Serve(t); });
+  }
+  ~RunThreads() {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    for (std::thread& th : pool_) th.join();
+  }
+  RunThreads(const RunThreads&) = delete;
+  RunThreads& operator=(const RunThreads&) = delete;
+
+  // f(i) for i in [0, n), run i on thread i % threads; the first exception is rethrown here.
+  void ForEachRun(int n, const std::function<void(int)>& f) {
+    std::vector<std::exception_ptr> errors(n);
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      n_ = n, f_ = &f, errors_ = &errors, pending_ = threads_ - 1;
+      ++generation_;
+    }
+    wake_.notify_all();
+    Work(0, n, f, errors);
+    std::unique_lock<std::mutex> lock(m_);
+    done_.wait(lock, [this] { return pending_ == 0; });
+    f_ = nullptr;
+    lock.unlock();
+    for (const std::exception_ptr& e : errors) {
+      if (e) std::rethrow_exception(e);
+    }
+  }
+
+ private:
+  void Work(int t, int n, const std::function<void(int)>& f,
+            std::vector<std::exception_ptr>& errors) {
+    for (int i = t; i < n; i += threads_) {
       try {
         f(i);
       } catch (...) {
         errors[i] = std::current_exception();
       }
     }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);
-  work(0);
-  for (std::thread& th : pool) th.join();
-  for (const std::exception_ptr& e : errors) {
-    if (e) std::rethrow_exception(e);
   }
-}
+  void Serve(int t) {
+    long seen = 0;
+    while (true) {
+      std::unique_lock<std::mutex> lock(m_);
+      wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
+      if (stop_) return;
+      seen = generation_;
+      const int n = n_;
+      const std::function<void(int)>& f = *f_;
+      std::vector<std::exception_ptr>& errors = *errors_;
+      lock.unlock();
+      Work(t, n, f, errors);
+      lock.lock();
+      if (--pending_ == 0) done_.notify_one();
+    }
+  }
+
+  int threads_;
+  std::vector<std::thread> pool_;
+  std::mutex m_;
+  std::condition_variable wake_, done_;
+  bool stop_ = false;
+  long generation_ = 0;
+  int n_ = 0, pending_ = 0;
+  const std::function<void(int)>* f_ = nullptr;
+  std::vector<std::exception_ptr>* errors_ = nullptr;
+};
 
 class VectorSession {
  public:
@@ -58,6 +117,7 @@ class VectorSession {
     bytes_ = dtype == "uint8";
     threads_ = static_cast<int>(IntArg(threads, "threads", 1, n_));
     if (base_.robot.model != kRaycastModel) threads_ = 1;
+    pool_ = std::make_unique<RunThreads>(threads_);
     if (auto c = SamplerArg(initial_sampler, "initial_sampler")) {
       for (int i = 0; i < n_; ++i) {
         campaign::SamplerConfig ci = *c;
@@ -103,7 +163,7 @@ class VectorSession {
     {
       py::gil_scoped_release nogil;
       try {
-        ForEachRun(n_, threads_, [&](int i) {
+        pool_->ForEachRun(n_, [&](int i) {
           if (runs_[i]) runs_[i]->Reset(next[i], opt_);
           else runs_[i] = std::make_unique<ServoSession>(next[i], opt_);
         });
@@ -142,7 +202,7 @@ class VectorSession {
     {
       py::gil_scoped_release nogil;
       // Each run on its thread: its step, its verdict, its reset when it ended, its image.
-      ForEachRun(n_, threads_, [&](int i) {
+      pool_->ForEachRun(n_, [&](int i) {
         ServoSession& s = *runs_[i];
         s.Step(Eigen::Map<const Vector6d>(pv + 6 * i));
         pr[i] = -s.command().error_norm;
@@ -268,6 +328,7 @@ class VectorSession {
   std::vector<campaign::PoseSampler> samplers_;
   RunOptions opt_;
   std::vector<std::unique_ptr<ServoSession>> runs_;
+  std::unique_ptr<RunThreads> pool_;  // after runs_: its threads end before the runs are freed
 };
 
 }  // namespace
