@@ -10,6 +10,10 @@ namespace pmvs::test {
 struct DirectLawCase {
   const char* name;
   std::vector<std::string> sets;
+  // From the paper's pose at 640 x 480 on the MuJoCo testbed: arrives, or stalls far from the
+  // goal as docs/results.md records ("The paper's experiments": dom's Krawtchouk family, with the
+  // public implementation's inverted image).
+  bool arrives_at_640 = true;
 };
 
 inline const std::vector<DirectLawCase>& DirectLawReferenceCases() {
@@ -17,7 +21,8 @@ inline const std::vector<DirectLawCase>& DirectLawReferenceCases() {
       {"pgm_extended", {"servo.law=pgm"}},
       {"pgm_fixed", {"servo.law=pgm", "servo.pgm.spread=fixed"}},
       {"dom_hahn", {"servo.law=dom", "servo.interaction=mean"}},
-      {"dom_krawtchouk", {"servo.law=dom", "servo.interaction=mean", "servo.dom.family=krawtchouk"}},
+      {"dom_krawtchouk", {"servo.law=dom", "servo.interaction=mean", "servo.dom.family=krawtchouk"},
+       false},
       {"dom_tchebichef", {"servo.law=dom", "servo.interaction=mean", "servo.dom.family=tchebichef"}},
   };
   return cases;

@@ -53,6 +53,9 @@ TEST(ScenarioSchema, EveryKeyRoundTripsWithANonDefaultValue) {
     const json::json_pointer at(test::JsonPointer(k.path));
     ASSERT_TRUE(filled.contains(at)) << k.path << " is not in ToJson";
     if (k.kind != FieldKey::Kind::kValue) continue;
+    // servo.dom.preset sets the schedule: the filler's preset (pmvs) makes it rational, and the
+    // filler then moves it on to the one other value, the default preset's exponential.
+    if (k.path == "servo.dom.order_schedule") continue;
     EXPECT_TRUE(!defaults.contains(at) || defaults.at(at) != filled.at(at))
         << k.path << " kept its default " << filled.at(at);
   }
