@@ -10,13 +10,14 @@
 #include <nlohmann/json.hpp>
 
 #include "loop/failure_cause.h"
+#include "loop/frame_observer.h"
 #include "loop/run_log.h"
 #include "loop/servo_run.h"
 #include "loop/servo_plant.h"
 
 namespace pmvs {
 
-class RunRecorder {
+class RunRecorder : public FrameObserver {
  public:
   using Clock = std::chrono::steady_clock;
 
@@ -35,6 +36,8 @@ class RunRecorder {
               const DepthImage* desired_depth = nullptr);
   // The images of frame `it` (the law's input), and its depth when rendered.
   void Images(int it, const GrayImage& image, const DepthImage* depth = nullptr);
+  // As an observer of the session (loop/frame_observer.h): each frame's images.
+  void Observed(const ObservedFrame& f) override { Images(f.iteration, *f.image, f.depth); }
   // Whether the recorder writes depth frames (output.depth_frames with frames written): the
   // session then renders the depth of every frame and of the desired view.
   bool WantsDepth() const;

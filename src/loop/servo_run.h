@@ -4,12 +4,17 @@
 // log.csv and frames/ (README, "Outputs").
 #pragma once
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "io/csv_log.h"
 #include "loop/run_status.h"
 #include "scenario/scenario.h"
+
+namespace pmvs {
+class FrameObserver;
+}
 
 namespace pmvs {
 
@@ -36,6 +41,9 @@ struct RunOptions {
   // Render each frame's metric depth even when the law does not need it (pmvs.Session's
   // depth=True): ServoSession::depth().
   bool render_depth = false;
+  // Called with every frame after the recorder (loop/frame_observer.h); not owned, and must
+  // outlive the run.
+  std::vector<FrameObserver*> observers;
 };
 
 struct RunResult {

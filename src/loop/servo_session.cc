@@ -151,6 +151,9 @@ void Teach(State& r, const TaughtView* seen = nullptr) {
   w.PlaceCamera(r.w_T_init);
   r.recorder.Taught(desired, r.law->FeatureNames(), r.law->DiagnosticNames(),
                     r.taught.depth.size() ? &r.taught.depth : nullptr);
+  for (FrameObserver* o : r.opt.observers) {
+    o->Taught(desired, r.taught.depth.size() ? &r.taught.depth : nullptr);
+  }
   for (const std::string& warning : r.law->Warnings()) {
     std::fprintf(stderr, "pmvs: warning: %s\n", warning.c_str());
   }
@@ -192,7 +195,6 @@ void Observe(State& r, int it) {
   rec.pose = ComputePoseError(r.w_T_des, w.CameraPose());
   rec.border_touch = TouchesBorder(r.image, r.sc.servo.border.margin_px);
   rec.joint_limit = r.arrived.joint_limit;
-  r.recorder.Images(it, r.image, r.depth.size() ? &r.depth : nullptr);
 
   FrameFacts facts;
   facts.cmd = &r.cmd;
@@ -203,8 +205,19 @@ void Observe(State& r, int it) {
   facts.plane_distance_m = PlaneDistance(c_T_t);
   facts.camera_pose = w.CameraPose();
   r.verdict = r.stop.Check(facts);
+  if (r.verdict) r.cmd.v.setZero();
+  ObservedFrame seen;
+  seen.iteration = it;
+  seen.t = rec.t;
+  seen.image = &r.image;
+  seen.depth = r.depth.size() ? &r.depth : nullptr;
+  seen.command = &r.cmd;
+  seen.record = &rec;
+  seen.camera_pose = facts.camera_pose;
+  seen.stopping = r.verdict.has_value();
+  r.recorder.Observed(seen);
+  for (FrameObserver* o : r.opt.observers) o->Observed(seen);
   if (r.verdict) {
-    r.cmd.v.setZero();
     r.recorder.Row(rec, nullptr);
     r.iterations = it;  // the stopping frame is not counted as an iteration
   }
@@ -352,6 +365,7 @@ const RunResult& ServoSession::Finish() {
     r.iterations = r.it;
   }
   r.recorder.Finish(r.image);
+  for (FrameObserver* o : r.opt.observers) o->Ended(r.image);
   RunResult res;
   res.out_dir = r.dir;
   res.summary = Summarize(r, *r.verdict, r.iterations);
