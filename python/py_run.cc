@@ -1,8 +1,12 @@
 // pmvs.render and pmvs.run: the scenario pipeline of `pmvs render` and `pmvs run`, in this process
 // (docs/python.md). A run releases the GIL; a Python law takes it back inside each of its calls.
+#include <optional>
+#include <utility>
+
 #include "core/error.h"
 #include "io/share_dir.h"
 #include "loop/interrupt.h"
+#include "loop/frame_observer.h"
 #include "loop/servo_run.h"
 #include "loop/servo_plant.h"
 #include "py_args.h"
@@ -62,15 +66,73 @@ py::dict LogArrays(const std::vector<CsvLog::TableColumn>& table) {
 
 namespace {
 
+// pmvs.run's on_frame: a Python callable as an observer of the run (loop/frame_observer.h), called
+// with the GIL taken back, with one dict per observed frame. What it raises ends the run (status
+// interrupted) and is raised again once the run has written its outputs.
+class PythonFrameObserver : public FrameObserver {
+ public:
+  explicit PythonFrameObserver(py::object f) : f_(std::move(f)) {}
+  void Observed(const ObservedFrame& fr) override {
+    if (error_) return;
+    py::gil_scoped_acquire gil;
+    try {
+      py::dict d;
+      d["iteration"] = fr.iteration;
+      d["t"] = fr.t;
+      d["image"] = ToUnitArray(*fr.image);
+      if (fr.depth) d["depth"] = DepthArray(*fr.depth);
+      d["s"] = fr.command->s;
+      d["error"] = fr.command->e;
+      d["v"] = Eigen::VectorXd(fr.command->v);
+      d["error_norm"] = fr.command->error_norm;
+      d["translation_mm"] = Eigen::VectorXd(fr.record->pose.translation_mm);
+      d["rotation_deg"] = Eigen::VectorXd(fr.record->pose.rotation_deg);
+      d["camera_pose"] = Eigen::Matrix4d(fr.camera_pose.matrix());
+      d["stopping"] = fr.stopping;
+      f_(d);
+    } catch (py::error_already_set& e) {
+      error_.emplace(std::move(e));
+      RequestInterrupt();
+    }
+  }
+  // Raises what the callable raised, if it did.
+  void Rethrow() {
+    if (error_) {
+      py::error_already_set e = std::move(*error_);
+      error_.reset();
+      throw e;
+    }
+  }
+  ~PythonFrameObserver() override {
+    py::gil_scoped_acquire gil;
+    f_ = py::object();
+    error_.reset();
+  }
+
+ private:
+  py::object f_;
+  std::optional<py::error_already_set> error_;
+};
+
 PyRunResult Run(const py::object& scenario, const py::object& out, const py::object& set,
                 const py::object& frames, const py::object& progress,
-                const py::object& force) {
+                const py::object& force, const py::object& on_frame, const py::object& depth) {
   const std::vector<std::string> sets = SetsArg(set, "set");
   RunOptions opt;
   opt.out_dir = PathArg(out, "out").value_or("");
   opt.progress = BoolArg(progress, "progress");
   opt.write_frames = BoolArg(frames, "frames");
   opt.force = BoolArg(force, "force");
+  opt.render_depth = BoolArg(depth, "depth");
+  std::optional<PythonFrameObserver> observer;
+  if (!on_frame.is_none()) {
+    if (!PyCallable_Check(on_frame.ptr())) {
+      throw py::type_error("on_frame: must be a callable taking one dict, got " +
+                           std::string(py::str(py::type::of(on_frame).attr("__name__"))));
+    }
+    observer.emplace(on_frame);
+    opt.observers.push_back(&*observer);
+  }
   const ScopedMujocoHandlers mujoco_handlers;  // a MuJoCo error raises RuntimeError (module.cc)
   const Scenario sc = LoadScenarioArg(scenario, sets);
   opt.keep_log = true;
@@ -82,6 +144,7 @@ PyRunResult Run(const py::object& scenario, const py::object& out, const py::obj
     r = RunServo(sc, opt);
     ClearInterrupt();
   }
+  if (observer) observer->Rethrow();
   return {JsonToPy(r.summary), LogArrays(r.log), r.out_dir};
 }
 
@@ -99,10 +162,13 @@ void BindRun(py::module_& m) {
         "uint8: the desired view, or the initial one; as `pmvs render`.");
   m.def("run", &Run, py::arg("scenario") = py::none(), py::arg("out") = py::none(),
         py::arg("set") = py::list(), py::arg("frames") = false, py::arg("progress") = false,
-        py::arg("force") = false,
+        py::arg("force") = false, py::arg("on_frame") = py::none(), py::arg("depth") = false,
         "One servo run in this process, through the loop of `pmvs run`; out defaults to the "
         "scenario's output.dir, and force=True replaces an earlier run's outputs there (as "
-        "--force). A run's own status is in .summary['status'], not an exception.");
+        "--force). A run's own status is in .summary['status'], not an exception. on_frame: "
+        "called with a dict per frame (iteration, t, image, depth with depth=True, s, error, v, "
+        "error_norm, translation_mm, rotation_deg, camera_pose, stopping); what it raises ends "
+        "the run (interrupted) and is raised after it.");
 }
 
 }  // namespace pmvs::python

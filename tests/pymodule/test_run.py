@@ -4,6 +4,7 @@ import json
 import math
 
 import numpy as np
+import pytest
 
 from conftest import ROOT, SMALL, cli
 
@@ -78,3 +79,35 @@ def test_render_is_the_image_pmvs_render_writes(pmvs, tmp_path):
         got = pmvs.render(None, initial=initial, set=["camera.width=160", "camera.height=120"])
         assert got.dtype == np.uint8 and got.shape == (120, 160, 3)
         np.testing.assert_array_equal(got, want)
+
+
+def test_on_frame_sees_every_logged_frame_and_its_raise_ends_the_run(pmvs, tmp_path):
+    """pmvs.run(on_frame=f): f gets one dict per log.csv row, with the row's error and pose; with
+    depth=True the frame's metric depth; what f raises ends the run (interrupted, its outputs
+    written) and is raised after it."""
+    sets = ["robot.model=raycast", "camera.width=160", "camera.height=120",
+            "servo.max_iterations=50"]
+    seen = []
+    r = pmvs.run(None, out=tmp_path / "a", set=sets, on_frame=seen.append, depth=True)
+    log = r.log
+    assert [f["iteration"] for f in seen] == list(log["iteration"].astype(int))
+    assert np.allclose([f["error_norm"] for f in seen], log["error_norm"], rtol=1e-9, atol=1e-12)
+    assert np.allclose([f["translation_mm"][0] for f in seen], log["pose_tx_mm"], atol=1e-6)
+    assert seen[0]["image"].shape == seen[0]["depth"].shape == (120, 160)
+    assert seen[0]["depth"].max() > 0.5 and seen[0]["camera_pose"].shape == (4, 4)
+    assert seen[-1]["stopping"] == (r.summary["status"] != "max_iterations")
+
+    calls = []
+
+    def stop_at_five(frame):
+        calls.append(frame["iteration"])
+        if frame["iteration"] == 5:
+            raise ValueError("enough")
+
+    with pytest.raises(ValueError, match="enough"):
+        pmvs.run(None, out=tmp_path / "b", set=sets, on_frame=stop_at_five)
+    summary = json.loads((tmp_path / "b" / "summary.json").read_text())
+    assert summary["status"] == "interrupted"
+    assert calls == list(range(6))
+    with pytest.raises(TypeError, match="on_frame"):
+        pmvs.run(None, out=tmp_path / "c", set=sets, on_frame=3)
