@@ -111,6 +111,9 @@ def test_register_law_checks(laws):
     assert "py_moments" in laws.laws() and "moments" in laws.laws()
     with pytest.raises(ValueError, match=r"servo\.law: must be one of .*py_moments"):
         laws.run(None, set=["servo.law=unknown_law"])
+    # A Python law gets no depth map (docs/domain.md, "Depth").
+    with pytest.raises(ValueError, match=r"servo\.depth: must be plane for law py_moments"):
+        laws.run(None, set=["servo.law=py_moments", "servo.depth=current"])
 
 
 def test_python_exits_with_a_law_still_registered(tmp_path):
