@@ -26,22 +26,29 @@ struct PyRunResult {
   }
 };
 
-py::array_t<std::uint8_t> Render(const py::object& scenario, const py::object& initial_arg,
-                                  const py::object& set) {
+py::object Render(const py::object& scenario, const py::object& initial_arg, const py::object& set,
+                  const py::object& depth_arg) {
   const bool initial = BoolArg(initial_arg, "initial");
+  const bool with_depth = BoolArg(depth_arg, "depth");
   const std::vector<std::string> sets = SetsArg(set, "set");
   const ScopedMujocoHandlers mujoco_handlers;  // a MuJoCo error raises RuntimeError (module.cc)
   const Scenario sc = LoadScenarioArg(scenario, sets);
   RgbImage rgb;
+  DepthImage depth;
   {
     py::gil_scoped_release nogil;
     std::unique_ptr<ServoPlant> w = MakeServoPlant(sc);
     w->PlaceCamera(w->world_T_target() *
                    (initial ? InitialTargetPose(sc) : DesiredTargetPose(sc)).inverse());
     rgb = w->RenderRgb();
+    if (with_depth) {
+      GrayImage gray;
+      w->RenderGrayDepth(&gray, &depth);
+    }
   }
   py::array_t<std::uint8_t> a({rgb.height, rgb.width, 3});
   std::copy(rgb.data.data(), rgb.data.data() + rgb.data.size(), a.mutable_data());
+  if (with_depth) return py::make_tuple(a, DepthArray(depth));
   return a;
 }
 
@@ -157,9 +164,10 @@ void BindRun(py::module_& m) {
       .def_readonly("out", &PyRunResult::out, "the run folder")
       .def("__repr__", &PyRunResult::repr);
   m.def("render", &Render, py::arg("scenario") = py::none(), py::arg("initial") = false,
-        py::arg("set") = py::list(),
+        py::arg("set") = py::list(), py::arg("depth") = false,
         "The camera image of a scenario (path, dict or None for the built-in one), H x W x 3 "
-        "uint8: the desired view, or the initial one; as `pmvs render`.");
+        "uint8: the desired view, or the initial one; as `pmvs render`. depth=True: (image, "
+        "depth), the metric depth H x W float32 in metres, 0 where nothing is seen.");
   m.def("run", &Run, py::arg("scenario") = py::none(), py::arg("out") = py::none(),
         py::arg("set") = py::list(), py::arg("frames") = false, py::arg("progress") = false,
         py::arg("force") = false, py::arg("on_frame") = py::none(), py::arg("depth") = false,

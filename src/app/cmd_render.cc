@@ -1,5 +1,6 @@
 // pmvs render SCENARIO_OR_SCENE [--initial] [--joints q1..q6 | --camera-pose x y z rx ry rz]
-//   --out IMG.png: one rendered camera image (README, "pmvs render").
+//   --out IMG.png [--depth DEPTH.png]: one rendered camera image (README, "pmvs render"), and its
+//   metric depth from the same render as 16-bit PNG in millimetres (docs/outputs.md).
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -17,7 +18,7 @@ namespace pmvs::app {
 namespace {
 
 struct RenderArgs {
-  std::string input, out, gl;
+  std::string input, out, gl, depth;
   bool initial = false;
   std::vector<double> joints, camera_pose;
   std::vector<std::string> sets;
@@ -36,6 +37,9 @@ int Render(const RenderArgs& a) {
   if (EndsWith(a.input, ".xml")) sets.push_back("scene=" + a.input);
   const Scenario sc = a.input.empty() || EndsWith(a.input, ".xml") ? LoadDefaultScenario(sets)
                                                                     : LoadScenario(a.input, sets);
+  if (!a.joints.empty() && !a.depth.empty()) {
+    throw InputError("--depth: not with --joints (use --camera-pose)");
+  }
   if (!a.joints.empty()) {  // joint positions: the MuJoCo world itself
     if (sc.robot.model == kRaycastModel) {
       throw InputError("--joints: robot.model raycast has no joints (use --camera-pose)");
@@ -63,6 +67,13 @@ int Render(const RenderArgs& a) {
   }
   WritePng(a.out, w->RenderRgb());
   std::printf("%s\n", a.out.c_str());
+  if (!a.depth.empty()) {
+    GrayImage gray;
+    DepthImage depth;
+    w->RenderGrayDepth(&gray, &depth);
+    WriteDepthPng(a.depth, depth);
+    std::printf("%s\n", a.depth.c_str());
+  }
   return kExitOk;
 }
 
@@ -73,6 +84,9 @@ CommandAction AddRenderCommand(CLI::App& app) {
   CLI::App* c = app.add_subcommand("render", "Render the camera view of a scenario or scene to PNG");
   c->add_option("input", a->input, "scenario YAML or MJCF scene (default: the built-in scenario)");
   c->add_option("--out", a->out, "output PNG")->required();
+  c->add_option("--depth", a->depth,
+                "also the metric depth of the view: 16-bit PNG in millimetres, 0 where nothing is "
+                "seen (not with --joints)");
   c->add_flag("--initial", a->initial, "the initial view (default: the desired view)");
   auto* j = c->add_option("--joints", a->joints, "joint positions q1..q6 (m, rad)")->expected(6);
   c->add_option("--camera-pose", a->camera_pose,

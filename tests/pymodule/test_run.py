@@ -81,6 +81,21 @@ def test_render_is_the_image_pmvs_render_writes(pmvs, tmp_path):
         np.testing.assert_array_equal(got, want)
 
 
+def test_render_with_depth_is_the_depth_pmvs_render_writes(pmvs, tmp_path):
+    """pmvs.render(depth=True) and `pmvs render --depth`: the same depth, in metres and in
+    millimetres; at the desired view the fronto-parallel target reads Z* (docs/domain.md)."""
+    import matplotlib.image as mpimg
+    sets = ["camera.width=160", "camera.height=120"]
+    cli("render", "--out", tmp_path / "r.png", "--depth", tmp_path / "d.png",
+        *[f"--set={x}" for x in sets])
+    mm = np.round(mpimg.imread(tmp_path / "d.png") * 65535)
+    image, depth = pmvs.render(None, set=sets, depth=True)
+    assert image.shape == (120, 160, 3) and depth.shape == (120, 160) and depth.dtype == np.float32
+    np.testing.assert_array_equal(mm, np.round(depth * 1000))
+    target = image.max(axis=2) > 10
+    assert target.sum() > 2000 and np.abs(depth[target] - 0.8).max() < 1e-4
+
+
 def test_on_frame_sees_every_logged_frame_and_its_raise_ends_the_run(pmvs, tmp_path):
     """pmvs.run(on_frame=f): f gets one dict per log.csv row, with the row's error and pose; with
     depth=True the frame's metric depth; what f raises ends the run (interrupted, its outputs
