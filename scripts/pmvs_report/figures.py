@@ -246,11 +246,22 @@ def write_fig2(run, out_dir, pdf=True, stem="fig2"):
         return _save(fig, out_dir, stem, pdf)
 
 
+def _depth_mm(path):
+    """A depth frame (16-bit PNG in millimetres, 0 where nothing is seen) in mm, NaN for none."""
+    d = np.asarray(mpimg.imread(path), dtype=float)
+    if d.ndim == 3:
+        d = d[..., 0]
+    mm = np.round(d * 65535.0)
+    return np.where(mm > 0, mm, np.nan)
+
+
 def write_montage(run, out_dir, n=6, stem="montage"):
-    """Frames I (top row) and |I - I*| (bottom row) at n iterations spread over the run (denser
-    early), the last column the final image."""
+    """Frames I (top row) and |I - I*| (second row) at n iterations spread over the run (denser
+    early), the last column the final image; with depth frames (output.depth_frames) a third row,
+    the metric depth as a colour map on one scale for every column, in millimetres."""
     frames = dict(run.frames("frame"))
     diffs = dict(run.frames("diff"))
+    depths = dict(run.frames("depth"))
     its = sorted(frames)
     picks = []
     if its:
@@ -263,9 +274,13 @@ def write_montage(run, out_dir, n=6, stem="montage"):
         picks.append((final_it, run.path("final.png"), run.path("final_diff.png")))
     if not picks:
         return []
+    depth = {it: _depth_mm(depths[it]) for it, _, _ in picks if it in depths}
+    finite = [d[np.isfinite(d)] for d in depth.values() if np.isfinite(d).any()]
+    lo, hi = (min(f.min() for f in finite), max(f.max() for f in finite)) if finite else (0, 1)
     with plt.rc_context(STYLE):
-        cols = len(picks)
-        fig, axes = plt.subplots(2, cols, figsize=(1.9 * cols, 3.3), squeeze=False)
+        cols, rows = len(picks), 3 if depth else 2
+        fig, axes = plt.subplots(rows, cols, figsize=(1.9 * cols, 1.65 * rows), squeeze=False)
+        shown = None
         for j, (it, fp, dp) in enumerate(picks):
             last = j == cols - 1 and fp == run.path("final.png")
             for i, (p, what) in enumerate(((fp, r"$I$"), (dp, r"$|I - I^*|$"))):
@@ -282,7 +297,28 @@ def write_montage(run, out_dir, n=6, stem="montage"):
                     ax.set_title(("final, " if last else "") + f"iteration {it}")
                 if j == 0:
                     ax.set_ylabel(what)
+            if depth:
+                ax = axes[2, j]
+                ax.set_xticks([])
+                ax.set_yticks([])
+                ax.grid(False)
+                if it in depth:
+                    shown = ax.imshow(depth[it], cmap="viridis", vmin=lo, vmax=hi)
+                if j == 0:
+                    ax.set_ylabel("Z (mm)")
         fig.tight_layout(pad=0.4)
+        if shown is not None:
+            # The scale in the last column's depth cell (the final image has no depth frame),
+            # else beside it.
+            last = axes[2, -1]
+            if picks[-1][0] not in depth:
+                last.axis("off")
+                cax = last.inset_axes([0.06, 0.08, 0.1, 0.84])
+                cax.grid(False)
+                fig.colorbar(shown, cax=cax, label="Z (mm)")
+            else:
+                last.grid(False)
+                fig.colorbar(shown, ax=last, fraction=0.08, pad=0.02)
         path = os.path.join(out_dir, stem + ".png")
         fig.savefig(path, dpi=150)
         plt.close(fig)

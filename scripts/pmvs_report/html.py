@@ -119,7 +119,8 @@ def write_html(run, report_dir, files, title=None):
                        f"<figcaption>{e(stem)}{pdf}</figcaption></figure>")
         out.append("</div>")
     if "montage.png" in have:
-        out.append("<h2>Frames and |I - I*|</h2><img src='montage.png' alt='montage'>")
+        depth = ", depth" if run.frames("depth") else ""
+        out.append(f"<h2>Frames, |I - I*|{depth}</h2><img src='montage.png' alt='montage'>")
     if "run.mp4" in have:
         out.append("<h2>Video</h2><video src='run.mp4' controls muted loop preload='metadata' "
                    "style='max-width:100%'>run.mp4</video>")

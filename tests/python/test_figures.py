@@ -8,6 +8,9 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
+import struct
+import zlib
+
 from conftest import FEATURES, N, ROOT
 from pmvs_report import data, figures
 
@@ -109,6 +112,40 @@ def test_montage_shows_frames_and_the_final_image(run_dir, tmp_path):
     img = mpimg.imread(path)
     # 3 frames (quadratic spacing over 4) plus the final one, each 1.9 in wide at 150 dpi.
     assert math.isclose(img.shape[1], 4 * 1.9 * 150, rel_tol=0.02)
+
+
+def write_png16(path, a):
+    """A 16-bit gray PNG, as pmvs's depth frames are (io/png_codec.h, EncodePng16)."""
+    def chunk(kind, data):
+        return (struct.pack(">I", len(data)) + kind + data +
+                struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF))
+    h, w = a.shape
+    raw = b"".join(b"\x00" + a[r].astype(">u2").tobytes() for r in range(h))
+    with open(path, "wb") as f:
+        f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 16, 0, 0, 0, 0))
+                + chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b""))
+
+
+def test_montage_shows_the_depth_frames_as_a_third_row(run_dir, tmp_path):
+    """With frames/depth_NNNNN.png (output.depth_frames: 16-bit millimetres) the montage gets a
+    row of colour maps: taller by half, and coloured where the frames are gray."""
+    (tmp_path / "a").mkdir()
+    (tmp_path / "b").mkdir()
+    (plain,) = figures.write_montage(data.load_run(run_dir), str(tmp_path / "a"), n=4)
+    ramp = (np.linspace(700, 900, 40)[None, :] * np.ones((30, 1))).astype(np.uint16)
+    ramp[:5] = 0  # nothing seen
+    for it, _ in data.load_run(run_dir).frames("frame"):
+        path = os.path.join(run_dir, "frames", "depth_%05d.png" % it)
+        write_png16(path, ramp)
+    run = data.load_run(run_dir)
+    assert len(run.frames("depth")) == len(run.frames("frame"))
+    assert np.allclose(figures._depth_mm(run.frames("depth")[0][1])[10], ramp[10], atol=0.5)
+    assert np.isnan(figures._depth_mm(run.frames("depth")[0][1])[0]).all()
+    (path,) = figures.write_montage(run, str(tmp_path / "b"), n=4)
+    a, b = mpimg.imread(plain), mpimg.imread(path)
+    assert math.isclose(b.shape[0] / a.shape[0], 1.5, rel_tol=0.05)
+    rgb = b[int(b.shape[0] * 0.8):, :, :3]
+    assert (rgb.max(axis=2) - rgb.min(axis=2)).max() > 0.3  # a colour map, not gray
 
 
 def test_montage_without_frames_writes_nothing(run_dir, tmp_path):
