@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "campaign/pose_sampler.h"
+#include "loop/servo_plant.h"
 #include "loop/servo_session.h"
 #include "py_args.h"
 #include "py_common.h"
@@ -116,7 +117,7 @@ class VectorSession {
     }
     bytes_ = dtype == "uint8";
     threads_ = static_cast<int>(IntArg(threads, "threads", 1, n_));
-    if (base_.robot.model != kRaycastModel) threads_ = 1;
+    if (!PlantFor(base_.robot.model).threads) threads_ = 1;
     pool_ = std::make_unique<RunThreads>(threads_);
     if (auto c = SamplerArg(initial_sampler, "initial_sampler")) {
       for (int i = 0; i < n_; ++i) {

@@ -2,8 +2,8 @@
 // then each observed camera frame (the law's input image, its depth when rendered, the law's
 // command, the log row's facts and the camera pose), then the end. The recorder (log.csv's images,
 // frames/, desired_depth.png) is one observer; a caller adds its own through
-// RunOptions::observers, so that a new consumer of frames (a viewer, a writer) does not edit the
-// session. Observers run on the session's thread, in the order given, the recorder first.
+// RunOptions::observers, so that a new consumer of frames (a viewer, a writer) does not edit
+// ServoSession. Observers run on ServoSession's thread, in the order given, the recorder first.
 #pragma once
 #include <Eigen/Geometry>
 

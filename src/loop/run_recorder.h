@@ -36,7 +36,7 @@ class RunRecorder : public FrameObserver {
               const DepthImage* desired_depth = nullptr);
   // The images of frame `it` (the law's input), and its depth when rendered.
   void Images(int it, const GrayImage& image, const DepthImage* depth = nullptr);
-  // As an observer of the session (loop/frame_observer.h): each frame's images.
+  // As an observer of ServoSession (loop/frame_observer.h): each frame's images.
   void Observed(const ObservedFrame& f) override { Images(f.iteration, *f.image, f.depth); }
   // Whether the recorder writes depth frames (output.depth_frames with frames written): the
   // session then renders the depth of every frame and of the desired view.

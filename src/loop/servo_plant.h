@@ -10,6 +10,7 @@
 #pragma once
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -75,8 +76,22 @@ class ServoPlant {
   virtual std::string RendererDescription() const = 0;
 };
 
-// The plant of robot.model: the ray-cast plant for raycast, else the MuJoCo world with that robot
-// model. Throws InputError or SetupError (nothing is written then).
+using PlantFactory = std::unique_ptr<ServoPlant> (*)(const Scenario& s);
+
+struct PlantInfo {
+  std::string name;
+  PlantFactory make;
+  std::string models;  // the robot.model it serves; "robot_list.inc": every registered robot model
+  bool threads;        // its runs may step on threads of their own
+  std::string description;
+};
+
+// The plants of plant_list.inc.
+const std::vector<PlantInfo>& PlantRegistry();
+// The plant that serves robot.model. Throws InputError naming robot.model and the models.
+const PlantInfo& PlantFor(const std::string& robot_model);
+// The plant of robot.model, from the registry. Throws InputError or SetupError (nothing is
+// written then).
 std::unique_ptr<ServoPlant> MakeServoPlant(const Scenario& s);
 
 }  // namespace pmvs

@@ -1,4 +1,4 @@
-"""The README's recipe ("Adding a feature, a law, a perturbation, a robot model or a command"),
+"""The README's recipe ("Adding a feature, a law, a perturbation, a robot model, a plant or a command"),
 checked for every registered part: each registry line names its file, and the files, rows and
 sections that the recipe lists exist. A missing one fails with its name."""
 import os
@@ -107,6 +107,16 @@ def recipe_problems(root, exists=None):
             problems.append(f"scenarios/README.md: robot model {name} not in the `robot.model` row")
         if f"`{name}`" not in robots:
             problems.append(f"docs/robot_models.md: no section on robot model {name}")
+
+    arch = read(root, "docs/architecture.md")
+    for args, comment in entries(root, "src/loop/plant_list.inc", "PMVS_PLANT"):
+        if args is None:
+            problems.append(f"src/loop/plant_list.inc: no file comment on {comment!r}")
+            continue
+        name, factory = args[0], args[1]
+        need_text(f"src/loop/{comment}", f"{factory}(", f"plant {name}")
+        if f"| `{name}` |" not in arch:
+            problems.append(f"docs/architecture.md: plant {name} not in the plant table")
 
     readme = read(root, "README.md")
     for args, comment in entries(root, "src/app/command_list.inc", "PMVS_COMMAND"):

@@ -13,7 +13,9 @@
 
 #include "control/servo_law.h"
 #include "features/feature.h"
+#include "core/error.h"
 #include "loop/run_status.h"
+#include "loop/servo_plant.h"
 #include "perturb/perturbations.h"
 #include "robot/robot_model.h"
 #include "scenario/scenario.h"
@@ -110,6 +112,29 @@ std::vector<std::string> Subcommands() {
     }
   }
   return names;
+}
+
+// Every robot.model value has its plant from the plant registry (loop/plant_list.inc), each
+// plant is in docs/architecture.md's plant table, and an unknown model is refused naming the key.
+TEST(Registries, EveryRobotModelHasAPlant) {
+  const std::string arch = test::Slurp(test::SourcePath("docs/architecture.md"));
+  ASSERT_GE(PlantRegistry().size(), 2u);
+  for (const PlantInfo& p : PlantRegistry()) {
+    EXPECT_FALSE(p.description.empty()) << p.name;
+    EXPECT_NE(arch.find("`" + p.name + "`"), std::string::npos) << p.name;
+  }
+  for (const std::string& model : RobotModelNames()) {
+    const PlantInfo& p = PlantFor(model);
+    EXPECT_EQ(p.name, model == "raycast" ? "raycast" : "mujoco") << model;
+  }
+  EXPECT_TRUE(PlantFor("raycast").threads);
+  EXPECT_FALSE(PlantFor("gantry").threads);
+  try {
+    PlantFor("no_such_robot");
+    ADD_FAILURE() << "no_such_robot has a plant";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("robot.model"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Registries, CommandsAreDocumentedAndParse) {
