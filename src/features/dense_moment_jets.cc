@@ -30,14 +30,30 @@ MomentJets DenseMomentJets(const Moments& m, const GrayImage& I, const Intrinsic
   std::vector<double> total(static_cast<size_t>(n) * n * 6, 0.0);  // (p, q, c)
   const int margin = kPhotometricMargin;  // L_I is zero there
   const double gx = intensity_scale * k.fx, gy = intensity_scale * k.fy;
+  // The columns of each row's first and last non-zero pixel: a pixel whose 7-tap cross is all
+  // zero (beyond those of rows v - 3..v + 3, widened by 3) has no gradient, so the sums skip it
+  // and every row whose neighbours are black.
+  std::vector<int> first(H, W), last(H, -1);
+  for (int v = 0; v < H; ++v) {
+    const float* row = I.data() + static_cast<std::ptrdiff_t>(v) * W;
+    for (int u = 0; u < W; ++u)
+      if (row[u] != 0) {
+        first[v] = std::min(first[v], u);
+        last[v] = u;
+      }
+  }
   for (int v = margin; v < H - margin; ++v) {
+    int lo = W, hi = -1;
+    for (int r = v - margin; r <= v + margin; ++r) lo = std::min(lo, first[r]), hi = std::max(hi, last[r]);
+    if (hi < 0) continue;  // rows v - 3..v + 3 are black
+    const int u0 = std::max(margin, lo - margin), u1 = std::min(W - margin, hi + margin + 1);
     std::fill(sx.begin(), sx.end(), 0.0);
     std::fill(sy.begin(), sy.end(), 0.0);
     std::fill(tx.begin(), tx.end(), 0.0);
     std::fill(ty.begin(), ty.end(), 0.0);
     const double y = k.y(v);
     const float* row = I.data() + static_cast<std::ptrdiff_t>(v) * W;
-    for (int u = margin; u < W - margin; ++u) {
+    for (int u = u0; u < u1; ++u) {
       const double dx = Central6(row + u, 1), dy = Central6(row + u, W);
       if (dx == 0 && dy == 0) continue;  // the black background: no term
       const double x = k.x(u);
