@@ -1,6 +1,7 @@
 #include "features/dense_moment_jets.h"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "features/photometric_interaction.h"
@@ -59,7 +60,9 @@ MomentJets DenseMomentJets(const Moments& m, const GrayImage& I, const Intrinsic
       const double x = k.x(u);
       const double w = weight_K > 0 ? RadialWeight(weight_K, x, y) : 1.0;
       const double Ix = w * gx * dx, Iy = w * gy * dy;
-      const double z = zi(u, v, x, y), Ixz = Ix * z, Iyz = Iy * z;
+      const double z = zi(u, v, x, y);
+      if (std::isnan(z)) continue;  // no depth return: left out
+      const double Ixz = Ix * z, Iyz = Iy * z;
       double xp = 1;
       for (int p = 0; p < np; ++p, xp *= x) {
         sx[p] += xp * Ix;

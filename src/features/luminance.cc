@@ -1,5 +1,6 @@
 #include "features/luminance.h"
 
+#include <cmath>
 #include <string>
 
 #include "core/error.h"
@@ -50,8 +51,9 @@ LuminanceFeature ComputeLuminance(const GrayImage& I, const Intrinsics& k, const
     for (int u = border; u < I.cols() - border; ++u) {
       const double x = k.x(u);
       const double Ix = k.fx * DerivativeU(I, u, v), Iy = k.fy * DerivativeV(I, u, v);
-      double row[6];  // eq. (13)
-      LuminanceRow(x, y, Ix, Iy, zi(u, v, x, y), row);
+      double row[6] = {0, 0, 0, 0, 0, 0};  // eq. (13); a pixel without a depth return: left out
+      const double z = zi(u, v, x, y);
+      if (!std::isnan(z)) LuminanceRow(x, y, Ix, Iy, z, row);
       for (int j = 0; j < 6; ++j) f.L((v - border) * w + (u - border), j) = row[j];
     }
   }

@@ -1,5 +1,6 @@
 #include "features/photometric_interaction.h"
 
+#include <cmath>
 #include <string>
 
 #include "core/error.h"
@@ -45,8 +46,9 @@ void Fill(const GrayImage& I, const Intrinsics& k, const InverseDepth& zi, doubl
       const double Iy = scale * k.fy *
                         Central6(I(v - 3, u), I(v - 2, u), I(v - 1, u), I(v + 1, u), I(v + 2, u),
                                  I(v + 3, u));
-      double row[6];
-      LuminanceRow(x, y, Ix, Iy, zi(u, v, x, y), row);
+      double row[6] = {0, 0, 0, 0, 0, 0};
+      const double z = zi(u, v, x, y);
+      if (!std::isnan(z)) LuminanceRow(x, y, Ix, Iy, z, row);  // no return: left out
       for (int j = 0; j < 6; ++j) columns[j](v, u) = static_cast<typename Image::Scalar>(row[j]);
     }
   }

@@ -170,6 +170,7 @@ void Observe(State& r, int it) {
     GrayImage gray;
     w.RenderGrayDepth(&gray, &r.depth);
     r.image = r.perturb->ProcessImage(std::move(gray), it);
+    r.perturb->ProcessDepth(&r.depth, it);
   } else {
     r.image = r.perturb->ProcessImage(w.RenderGray(), it);
   }

@@ -33,6 +33,8 @@ class Perturbation {
   virtual void ApplyWorld(mjModel* m, mjData* d, double t, const TextureUpload& upload) {}
   // Sensor side: the rendered gray image (0..255) becomes what the sensor delivers.
   virtual void ProcessImage(GrayImage* image, int iteration) {}
+  // The rendered depth (metres, 0 for no return) becomes what the depth sensor delivers.
+  virtual void ProcessDepth(DepthImage* depth, int iteration) {}
   // Controller side: what the law believes (intrinsics, Z*, the frame of its twist).
   virtual void ControllerIntrinsics(Intrinsics* k) const {}
   virtual void ControllerZstar(double* zstar) const {}

@@ -54,6 +54,9 @@ class Engine : public PerturbationEngine {
     for (auto& p : parts_) p->ProcessImage(&image, iteration);
     return image;
   }
+  void ProcessDepth(DepthImage* depth, int iteration) override {
+    for (auto& p : parts_) p->ProcessDepth(depth, iteration);
+  }
   Intrinsics ControllerIntrinsics(const Intrinsics& truth) const override {
     Intrinsics k = truth;
     for (const auto& p : parts_) p->ControllerIntrinsics(&k);

@@ -29,6 +29,9 @@ class PerturbationEngine {
   // The rendered gray image (0..255) becomes what the sensor delivers at this frame (noise, blur,
   // vignetting, quantisation, latency). Deterministic for a given seed.
   virtual GrayImage ProcessImage(const GrayImage& rendered, int iteration) = 0;
+  // The rendered depth (metres, 0 for no return) becomes what the depth sensor delivers at this
+  // frame (perturbations.depth_sensor: range, noise, quantisation, latency), in place.
+  virtual void ProcessDepth(DepthImage* depth, int iteration) = 0;
   // The intrinsics the controller uses (calibration errors), from the true ones.
   virtual Intrinsics ControllerIntrinsics(const Intrinsics& truth) const = 0;
   // The Z* the controller uses (calibration error on Z*).

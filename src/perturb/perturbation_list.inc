@@ -11,5 +11,6 @@ PMVS_PERTURBATION(occluders, std::vector<Occluder>, OccluderFields, MakeOccluder
 PMVS_PERTURBATION(static_occlusion, std::vector<StaticOcclusion>, StaticOcclusionFields, MakeStaticOcclusion)  // static_occlusion
 PMVS_PERTURBATION(exposure, ExposurePerturbation, ExposureFields, MakeExposure)  // exposure
 PMVS_PERTURBATION(sensor, SensorPerturbation, SensorFields, MakeSensor)  // sensor_model
+PMVS_PERTURBATION(depth_sensor, DepthSensorPerturbation, DepthSensorFields, MakeDepthSensor)  // depth_sensor
 PMVS_PERTURBATION(calibration, CalibrationPerturbation, CalibrationFields, MakeCalibration)  // calibration
 PMVS_PERTURBATION(robot, RobotPerturbation, RobotPerturbationFields, MakeRobotPerturbation)  // robot_perturbation

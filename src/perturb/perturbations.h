@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "perturb/calibration.h"
+#include "perturb/depth_sensor.h"
 #include "perturb/exposure.h"
 #include "perturb/lighting_schedule.h"
 #include "perturb/material.h"

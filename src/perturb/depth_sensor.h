@@ -1,0 +1,18 @@
+// Scenario key perturbations.depth_sensor (depth_sensor.cc): what an RGB-D camera's depth map
+// suffers, applied to each frame's rendered depth before a law sees it (servo.depth: current or
+// mean; docs/domain.md, "Depth").
+#pragma once
+#include <cstdint>
+
+namespace pmvs {
+
+struct DepthSensorPerturbation {
+  double noise_z2 = 0.0;     // Gaussian noise of sigma = noise_z2 Z^2 (per metre), structured light
+  double quantize_mm = 0.0;  // Z rounded to multiples of this many millimetres; 0 = off
+  double min_range_m = 0.0;  // no return nearer than this; 0 = none
+  double max_range_m = 0.0;  // no return beyond this; 0 = none
+  int latency_frames = 0;    // the law sees the depth this many frames late
+  std::uint64_t seed = 1;
+};
+
+}  // namespace pmvs
