@@ -60,7 +60,8 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/report_labels.cmake
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
   ${CMAKE_CURRENT_BINARY_DIR}/report_labels.cmake)
 pmvs_add_tests(robustness "robustness;gl" "pmvs_sim" ON)
-foreach(_t projection_test render_scene_test texture_path_test moments_simd_test image_decode_test)
+foreach(_t projection_test render_scene_test texture_path_test moments_simd_test image_decode_test
+    image_decode_jpeg_netpbm_test)
   target_link_libraries(${_t} PRIVATE ${OpenCV_LIBS})
 endforeach()
 if(VISP_FOUND)
