@@ -126,10 +126,21 @@ void MomentFeatureLaw::Teach(const GrayImage& taught, const Intrinsics& k,
 
 FeatureInput MomentFeatureLaw::DenseInput(const Moments& m, const GrayImage& image,
                                           const Intrinsics& k, const InverseDepth& zi) const {
-  FeatureInput in = Input(m, Plane{0, 0, 1 / zstar_});  // the values, area_star, alpha's reference
-  in.m = DenseMomentJets(m, image, k, zi, MomentOptions().intensity_scale, in.m.order(),
+  // As Jets builds its input (features/feature.h, MakeFeatureInput), with the dense jets.
+  if (!(m(0, 0) > 0)) {
+    throw MathError(DenseWeightK() > 0
+                        ? "weighted m00 = " + std::to_string(m(0, 0)) +
+                              ": no intensity under the weight (target lost or black image)"
+                        : "m00 = " + std::to_string(m(0, 0)) +
+                              ": the image has no intensity (target lost or black image)");
+  }
+  FeatureInput in;
+  in.m = DenseMomentJets(m, image, k, zi, MomentOptions().intensity_scale, kFeatureMomentOrder - 1,
                          DenseWeightK());
   in.mu = CentredMomentJets(in.m);
+  in.zstar = zstar_;
+  in.area_star = area_star_ > 0 ? area_star_ : m(0, 0);
+  in.alpha_reference = alpha_reference_;
   return in;
 }
 

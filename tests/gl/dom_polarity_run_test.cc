@@ -9,9 +9,6 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <fstream>
-#include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -25,18 +22,12 @@ namespace {
 
 // docs/domain_dom/results.csv's status of (pose, variant).
 std::string CommittedStatus(int pose, const std::string& variant) {
-  std::ifstream in(test::SourcePath("docs/domain_dom/results.csv"));
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> head;
-  std::stringstream hs(line);
-  for (std::string c; std::getline(hs, c, ',');) head.push_back(c);
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::map<std::string, std::string> row;
-    size_t i = 0;
-    for (std::string c; std::getline(ss, c, ',') && i < head.size(); ++i) row[head[i]] = c;
-    if (row["pose"] == std::to_string(pose) && row["variant"] == variant) return row["status"];
+  const std::string csv = test::SourcePath("docs/domain_dom/results.csv");
+  const std::vector<std::string> poses = test::CsvColumn(csv, "pose"),
+                                 variants = test::CsvColumn(csv, "variant"),
+                                 statuses = test::CsvColumn(csv, "status");
+  for (size_t i = 0; i < poses.size() && i < variants.size() && i < statuses.size(); ++i) {
+    if (poses[i] == std::to_string(pose) && variants[i] == variant) return statuses[i];
   }
   return "";
 }
