@@ -154,9 +154,10 @@ const bool kInteractions = [] {
       PlaceDomParameters(DomFamily::kHahn, st, st, g, qx, qy);
       return MakeDomBasis(DomFamily::kHahn, g, 10, qx, qy);
     }();
-    if (map) return DomInteractionPerPixel(im.desired, im.k, basis, InverseDepth(im.desired_depth), 8).sum();
-    // The plane's form needs the gradient's projection, as the law computes it for L.
-    return DomInteraction(ProjectDom(im.desired, im.k, basis, true), basis, im.k, im.plane, 8).sum();
+    // Both forms need the gradient's projection, as the law computes it for L.
+    const DomProjection p = ProjectDom(im.desired, im.k, basis, true);
+    if (map) return DomInteractionPerPixel(im.desired, p, im.k, basis, InverseDepth(im.desired_depth), 8).sum();
+    return DomInteraction(p, basis, im.k, im.plane, 8).sum();
   });
   reg("moments", [](const Images& im, bool map) {
     MomentOptions o;

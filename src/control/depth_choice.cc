@@ -15,39 +15,27 @@ const DepthImage& Required(const DepthImage* map, const char* which) {
 
 }  // namespace
 
-DepthNeeds DepthNeedsOf(DepthMode mode) {
+DepthNeeds DepthNeedsOf(DepthMode mode, Interaction interaction) {
+  const bool measured_desired = mode == DepthMode::kDesired || mode == DepthMode::kMean;
+  const bool measured_current = mode == DepthMode::kCurrent || mode == DepthMode::kMean;
   DepthNeeds n;
-  n.at_teach = mode == DepthMode::kDesired || mode == DepthMode::kMean;
-  n.per_frame = mode == DepthMode::kCurrent || mode == DepthMode::kMean;
+  n.at_teach = measured_desired && interaction != Interaction::kCurrent;
+  n.per_frame = measured_current && interaction != Interaction::kDesired;
   return n;
 }
 
-InverseDepth DesiredImageDepth(DepthMode mode, const Plane& taught, const DepthImage* desired_map,
-                               const ServoFrame* frame) {
-  switch (mode) {
-    case DepthMode::kPlane:
-      return taught;
-    case DepthMode::kDesired:
-    case DepthMode::kMean:
-      return InverseDepth(Required(desired_map, "desired view's"));
-    case DepthMode::kCurrent:
-      return InverseDepth(Required(frame ? frame->depth : nullptr, "frame's"));
+InverseDepth DesiredImageDepth(DepthMode mode, const Plane& taught, const DepthImage* desired_map) {
+  if (mode == DepthMode::kDesired || mode == DepthMode::kMean) {
+    return InverseDepth(Required(desired_map, "desired view's"));
   }
   return taught;
 }
 
-InverseDepth CurrentImageDepth(DepthMode mode, const Plane& taught, const DepthImage* desired_map,
-                               const ServoFrame& frame) {
-  switch (mode) {
-    case DepthMode::kPlane:
-      return frame.true_plane ? *frame.true_plane : taught;
-    case DepthMode::kDesired:
-      return InverseDepth(Required(desired_map, "desired view's"));
-    case DepthMode::kCurrent:
-    case DepthMode::kMean:
-      return InverseDepth(Required(frame.depth, "frame's"));
+InverseDepth CurrentImageDepth(DepthMode mode, const Plane& taught, const ServoFrame& frame) {
+  if (mode == DepthMode::kCurrent || mode == DepthMode::kMean) {
+    return InverseDepth(Required(frame.depth, "frame's"));
   }
-  return taught;
+  return frame.true_plane ? *frame.true_plane : taught;
 }
 
 }  // namespace pmvs

@@ -145,7 +145,9 @@ class DomLaw : public ServoLaw {
       : config_(c), p_(c.law_params.Get<DomParams>()), mask_(DofMask(c.dof)),
         family_(p_.family) {}
 
-  DepthNeeds DepthNeeded() const override { return DepthNeedsOf(config_.depth); }
+  DepthNeeds DepthNeeded() const override {
+    return DepthNeedsOf(config_.depth, config_.interaction);
+  }
 
   void Teach(const GrayImage& desired, const Intrinsics& k, const TaughtDepth& depth) override {
     desired_ = desired;
@@ -196,21 +198,22 @@ class DomLaw : public ServoLaw {
         ProjectDom(image, f.k, need_current_L ? Truncated(basis, order + 2) : Truncated(basis, order),
                    need_current_L);
     const Eigen::VectorXd e = DomMoments(cur, order) - DomMoments(star, order);
-    // With servo.depth: plane the closed sums on the plane; else L_I with each pixel's depth
-    // summed against the basis (features/orthogonal_moments.h, DomInteractionPerPixel).
-    const DepthImage* desired_map = desired_depth_.size() ? &desired_depth_ : nullptr;
-    const bool plane = config_.depth == DepthMode::kPlane;
+    // Each image's L on its depth (servo_law.h's table): the closed sums on a plane, else L_I
+    // with each pixel's depth summed against the basis (features/orthogonal_moments.h,
+    // DomInteractionPerPixel).
+    auto interaction = [&](const GrayImage& im, const DomProjection& p, const Intrinsics& k,
+                           const InverseDepth& zi) {
+      return zi.is_plane() ? DomInteraction(p, basis, k, zi.plane(), order)
+                           : DomInteractionPerPixel(im, p, k, basis, zi, order);
+    };
     Eigen::MatrixXd L;
     if (mode != Interaction::kCurrent) {
-      L = plane ? DomInteraction(star, basis, k_, plane_, order)
-                : DomInteractionPerPixel(features_star(), k_, basis,
-                                         DesiredImageDepth(config_.depth, plane_, desired_map, &f),
-                                         order);
+      const DepthImage* desired_map = desired_depth_.size() ? &desired_depth_ : nullptr;
+      L = interaction(features_star(), star, k_,
+                      DesiredImageDepth(config_.depth, plane_, desired_map));
     }
-    if (need_current_L) {  // the paper measures depth (RGB-D): servo.depth current or mean
-      const InverseDepth zi = CurrentImageDepth(config_.depth, plane_, desired_map, f);
-      const Eigen::MatrixXd Lc = plane ? DomInteraction(cur, basis, f.k, zi.plane(), order)
-                                       : DomInteractionPerPixel(image, f.k, basis, zi, order);
+    if (need_current_L) {  // the paper measures depth (RGB-D)
+      const Eigen::MatrixXd Lc = interaction(image, cur, f.k, CurrentImageDepth(config_.depth, plane_, f));
       L = mode == Interaction::kCurrent ? Lc : 0.5 * (L + Lc);
     }
     out.s = Logged(order, qx, qy);

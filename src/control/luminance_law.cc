@@ -56,11 +56,14 @@ class LuminanceLaw : public ServoLaw {
   void Teach(const GrayImage& desired, const Intrinsics& k, const TaughtDepth& depth) override;
   ServoCommand Step(const ServoFrame& f) override;
   std::vector<std::string> FeatureNames() const override { return {}; }
-  DepthNeeds DepthNeeded() const override { return DepthNeedsOf(config_.depth); }
+  // L is the desired image's alone.
+  DepthNeeds DepthNeeded() const override {
+    return DepthNeedsOf(config_.depth, Interaction::kDesired);
+  }
 
  private:
   // L at the desired image with the depth of servo.depth (servo_law.h, DesiredImageDepth).
-  void DesiredJacobian(const ServoFrame* f);
+  void DesiredJacobian();
 
   ServoConfig config_;
   LuminanceParams p_;
@@ -83,13 +86,12 @@ void LuminanceLaw::Teach(const GrayImage& desired, const Intrinsics& k, const Ta
   plane_ = depth.plane;
   if (depth.map) desired_depth_ = *depth.map;
   s_star_ = LuminanceValues(desired, p_.border_px);
-  // With the frame's depth (servo.depth: current) L is made at every frame instead.
-  if (config_.depth != DepthMode::kCurrent) DesiredJacobian(nullptr);
+  DesiredJacobian();
 }
 
-void LuminanceLaw::DesiredJacobian(const ServoFrame* f) {
+void LuminanceLaw::DesiredJacobian() {
   const InverseDepth zi = DesiredImageDepth(config_.depth, plane_,
-                                            desired_depth_.size() ? &desired_depth_ : nullptr, f);
+                                            desired_depth_.size() ? &desired_depth_ : nullptr);
   const LuminanceFeature lf = ComputeLuminance(desired_, k_, zi, p_.border_px);
   L_ = MaskedColumns(lf.L, mask_);
   H_ = L_.transpose() * L_;
@@ -109,7 +111,6 @@ ServoCommand LuminanceLaw::Step(const ServoFrame& f) {
   const double mu = !lm ? 0.0 : (iterations_ < p_.switch_iteration ? p_.mu_initial : p_.mu_final);
   ++iterations_;
   const double lambda = p_.gain.value_or(ServoGain(config_, out.error_norm));
-  if (config_.depth == DepthMode::kCurrent) DesiredJacobian(&f);
   const DenseStep step = SolveDenseStep(H_, L_.transpose() * e, mu, lambda);
   if (!AcceptDenseStep(step, "luminance Hessian", out)) return out;
   out.v = UnmaskTwist(step.x, mask_);

@@ -115,11 +115,11 @@ void MomentFeatureLaw::Teach(const GrayImage& taught, const Intrinsics& k,
   m_star_ = m;
   plane_ = plane;
   desired_depth_ = depth.map ? *depth.map : DepthImage();
-  if (config_.depth == DepthMode::kPlane) {
-    s_star_ = StackFeatures(config_.features, Input(m, plane));
-  } else if (config_.depth != DepthMode::kCurrent) {
-    DesiredFeatures(nullptr);
-  } else {  // L* waits for the first frame's depth; s* is the same whatever the depth
+  // The dense form where the desired view's depth map is used (servo_law.h's table), the closed
+  // form on the taught plane otherwise; s* is the same either way.
+  if (DepthNeeded().at_teach) {
+    DesiredFeatures();
+  } else {
     s_star_ = StackFeatures(config_.features, Input(m, plane));
   }
 }
@@ -144,9 +144,9 @@ FeatureInput MomentFeatureLaw::DenseInput(const Moments& m, const GrayImage& ima
   return in;
 }
 
-void MomentFeatureLaw::DesiredFeatures(const ServoFrame* frame) {
-  const InverseDepth zi = DesiredImageDepth(
-      config_.depth, plane_, desired_depth_.size() ? &desired_depth_ : nullptr, frame);
+void MomentFeatureLaw::DesiredFeatures() {
+  const InverseDepth zi =
+      DesiredImageDepth(config_.depth, plane_, desired_depth_.size() ? &desired_depth_ : nullptr);
   s_star_ = StackFeatures(config_.features, DenseInput(m_star_, desired_, k_, zi));
 }
 
@@ -184,16 +184,11 @@ ServoCommand MomentFeatureLaw::Step(const ServoFrame& f) {
   if (!TargetVisible(visible, visible_star_, config_.lost_m00_fraction, out)) return out;
   const bool need_current = config_.interaction != Interaction::kDesired;
   FeatureInput in;
-  if (config_.depth == DepthMode::kPlane || !need_current) {
+  if (!DepthNeeded().per_frame) {
     const Plane plane = need_current && f.true_plane ? *f.true_plane : Plane{0, 0, 1 / zstar_};
     in = Input(m, plane);
   } else {
-    const DepthImage* desired_map = desired_depth_.size() ? &desired_depth_ : nullptr;
-    in = DenseInput(m, *image, f.k, CurrentImageDepth(config_.depth, plane_, desired_map, f));
-  }
-  // With the frame's depth the desired image's L changes with every frame.
-  if (config_.depth == DepthMode::kCurrent && config_.interaction != Interaction::kCurrent) {
-    DesiredFeatures(&f);
+    in = DenseInput(m, *image, f.k, CurrentImageDepth(config_.depth, plane_, f));
   }
   const FeatureVector s = StackFeatures(config_.features, in);
   out.s = s.s;

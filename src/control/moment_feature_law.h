@@ -46,7 +46,9 @@ class MomentFeatureLaw : public ServoLaw {
   // With full-turn alpha: what decided its branch at each frame (docs/alpha_full_turn.md).
   std::vector<std::string> DiagnosticNames() const override;
   Eigen::MatrixXd InteractionMatrix() const override { return L_; }
-  DepthNeeds DepthNeeded() const override { return DepthNeedsOf(config_.depth); }
+  DepthNeeds DepthNeeded() const override {
+    return DepthNeedsOf(config_.depth, config_.interaction);
+  }
 
  protected:
   // Called once at teach time, before any moments (e.g. to size a weight to the image).
@@ -76,9 +78,8 @@ class MomentFeatureLaw : public ServoLaw {
   // (servo.depth other than plane).
   FeatureInput DenseInput(const Moments& m, const GrayImage& image, const Intrinsics& k,
                           const InverseDepth& zi) const;
-  // s* with L at the desired image and the depth of servo.depth (frame: the current one, for
-  // servo.depth: current).
-  void DesiredFeatures(const ServoFrame* frame);
+  // s* with L at the desired image on the desired view's depth map (servo.depth desired or mean).
+  void DesiredFeatures();
 
   double zstar_ = 1, area_star_ = 0, visible_star_ = 0, p90_star_ = 0;
   Eigen::MatrixXd L_;  // the last Step's interaction matrix

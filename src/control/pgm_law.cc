@@ -82,7 +82,9 @@ class PgmLaw : public ServoLaw {
       : config_(c), p_(c.law_params.Get<PgmParams>()), mask_(DofMask(c.dof)),
         extended_(p_.spread == PgmSpread::kExtended) {}
 
-  DepthNeeds DepthNeeded() const override { return DepthNeedsOf(config_.depth); }
+  DepthNeeds DepthNeeded() const override {
+    return DepthNeedsOf(config_.depth, config_.interaction);
+  }
 
   void Teach(const GrayImage& desired, const Intrinsics& k, const TaughtDepth& depth) override {
     desired_ = desired;
@@ -158,14 +160,12 @@ class PgmLaw : public ServoLaw {
   // current one (every frame).
   void UpdateJacobian(const ServoFrame& f, const MixtureGrid& grid) {
     const Interaction mode = config_.interaction;
-    // With the frame's depth (servo.depth: current) the desired image's L changes every frame.
     const bool stale = jacobian_lambda_ < 0 || grid.step != jacobian_step_ ||
-                       std::abs(lambda_ - jacobian_lambda_) > p_.jacobian_refresh * jacobian_lambda_ ||
-                       config_.depth == DepthMode::kCurrent;
+                       std::abs(lambda_ - jacobian_lambda_) > p_.jacobian_refresh * jacobian_lambda_;
     const DepthImage* desired_map = desired_depth_.size() ? &desired_depth_ : nullptr;
     if (mode != Interaction::kCurrent && stale) {
       desired_jet_ = ComputeMixtureJet(desired_, k_,
-                                       DesiredImageDepth(config_.depth, plane_, desired_map, &f),
+                                       DesiredImageDepth(config_.depth, plane_, desired_map),
                                        lambda_, grid, ws_);
       jacobian_lambda_ = lambda_;
       jacobian_step_ = grid.step;
@@ -175,7 +175,7 @@ class PgmLaw : public ServoLaw {
     MixtureJet jet = desired_jet_;
     if (mode != Interaction::kDesired) {
       const MixtureJet cur =
-          ComputeMixtureJet(*f.image, f.k, CurrentImageDepth(config_.depth, plane_, desired_map, f),
+          ComputeMixtureJet(*f.image, f.k, CurrentImageDepth(config_.depth, plane_, f),
                             lambda_, grid, ws_);
       if (mode == Interaction::kCurrent) {
         jet = cur;

@@ -36,10 +36,9 @@ struct BorderConfig {
 enum class Interaction { kDesired, kCurrent, kMean };
 const std::vector<std::pair<std::string, Interaction>>& InteractionNames();
 
-// The depth that the interaction matrices take (docs/domain.md, "Depth"): the plane at Z* that
-// the paper assumes, the depth map rendered at the desired pose, the current frame's (an RGB-D
-// camera), or each image's own (the desired image's with the desired map, the current's with
-// the current map).
+// Which images' depth is measured instead of modelled by the plane at Z* that the paper assumes
+// (docs/domain.md, "Depth"): none, the desired view's (rendered once at teach), the current
+// frame's (an RGB-D camera), or both. Each image's interaction matrix takes its own image's depth.
 enum class DepthMode { kPlane, kDesired, kCurrent, kMean };
 const std::vector<std::pair<std::string, DepthMode>>& DepthModeNames();
 

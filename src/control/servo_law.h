@@ -47,20 +47,20 @@ struct TaughtDepth {
 struct DepthNeeds {
   bool at_teach = false, per_frame = false;
 };
-// servo.depth's needs (docs/domain.md, "Depth"): desired -> at teach, current -> per frame, mean
-// -> both, plane -> neither.
-DepthNeeds DepthNeedsOf(DepthMode mode);
-// The depth that the desired image's interaction matrix takes, and the current image's:
+// servo.depth names the images whose depth is measured instead of modelled by the plane
+// (docs/domain.md, "Depth"); each image's interaction matrix takes its own image's depth:
 //   servo.depth  desired image's L              current image's L
 //   plane        the taught plane               the simulator's plane (else the taught one)
-//   desired      the desired map                the desired map
-//   current      the frame's map                the frame's map
-//   mean         the desired map                the frame's map
-// Throws MathError when the map is missing (the loop did not render what DepthNeeded asked).
-InverseDepth DesiredImageDepth(DepthMode mode, const Plane& taught, const DepthImage* desired_map,
-                               const ServoFrame* frame);
-InverseDepth CurrentImageDepth(DepthMode mode, const Plane& taught, const DepthImage* desired_map,
-                               const ServoFrame& frame);
+//   desired      the desired view's map         as plane
+//   current      as plane                       the frame's map
+//   mean         the desired view's map         the frame's map
+// A law needs a map only for an image whose L it uses (servo.interaction): the desired view's at
+// teach, the frame's per frame.
+DepthNeeds DepthNeedsOf(DepthMode mode, Interaction interaction);
+// The depth of the desired image's L and of the current image's, by the table above. Throws
+// MathError when a map is missing (the loop did not render what DepthNeeded asked).
+InverseDepth DesiredImageDepth(DepthMode mode, const Plane& taught, const DepthImage* desired_map);
+InverseDepth CurrentImageDepth(DepthMode mode, const Plane& taught, const ServoFrame& frame);
 
 // kError: the law itself failed (a law written in Python raised, python/py_law.cc); the message
 // says why, and the run ends with status law_error.

@@ -232,30 +232,34 @@ Eigen::VectorXd DomMoments(const DomProjection& p, int order) {
   return s;
 }
 
-Eigen::MatrixXd DomInteraction(const DomProjection& p, const DomBasis& basis, const Intrinsics& k,
-                               const Plane& plane, int order) {
+namespace {
+
+// x t_n = sum X(n, n') t_n' on the first S functions: x = (border + i - cx) / fx, i t_n by the
+// recurrence.
+Eigen::MatrixXd Multiplier(const DomPolynomials& P, int border, double f, double c, int S) {
+  Eigen::MatrixXd X = Eigen::MatrixXd::Zero(S, S);
+  for (int n = 0; n < S; ++n) {
+    X(n, n) = (P.b(n) + border - c) / f;
+    if (n + 1 < S) X(n, n + 1) = X(n + 1, n) = P.a(n + 1) / f;
+  }
+  return X;
+}
+
+void RequireGradient(const DomProjection& p, int order) {
   const int S = order + 3;
   if (!p.has_gradient || p.Mx.rows() < S || p.Mx.cols() < S) {
     throw MathError("orthogonal moments: the interaction of order " + std::to_string(order) +
                     " needs the gradient's moments to order " + std::to_string(order + 2));
   }
-  // x t_n = sum X(n, n') t_n': x = (border + i - cx) / fx, i t_n by the recurrence.
-  auto multiplier = [&](const DomPolynomials& P, double f, double c) {
-    Eigen::MatrixXd X = Eigen::MatrixXd::Zero(S, S);
-    for (int n = 0; n < S; ++n) {
-      X(n, n) = (P.b(n) + basis.grid.border - c) / f;
-      if (n + 1 < S) X(n, n + 1) = X(n + 1, n) = P.a(n + 1) / f;
-    }
-    return X;
-  };
-  const Eigen::MatrixXd X = multiplier(basis.x, k.fx, k.cx), Y = multiplier(basis.y, k.fy, k.cy);
-  const Eigen::MatrixXd Mx = p.Mx.topLeftCorner(S, S), My = p.My.topLeftCorner(S, S);
-  // A factor x acts on the row index n (X M), y on the column index m (M Y); 1/Z = A x + B y + C.
-  auto Z = [&](const Eigen::MatrixXd& M) -> Eigen::MatrixXd {
-    return plane.A * (X * M) + plane.B * (M * Y) + plane.C * M;
-  };
-  const Eigen::MatrixXd ZMx = Z(Mx), ZMy = Z(My);
-  // eq. (13) summed: vx vy vz wx wy wz
+}
+
+// eq. (13) summed against t_n t_m, one row per moment: the rotational columns from the gradient's
+// moments Mx, My, the translational ones from ZMx = sum t_n t_m I_x / Z and ZMy (S x S each).
+// A factor x acts on the row index n (X M), y on the column index m (M Y).
+Eigen::MatrixXd Combine(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y, const Eigen::MatrixXd& Mx,
+                        const Eigen::MatrixXd& My, const Eigen::MatrixXd& ZMx,
+                        const Eigen::MatrixXd& ZMy, int order) {
+  // vx vy vz wx wy wz
   const Eigen::MatrixXd cols[6] = {
       ZMx,
       ZMy,
@@ -271,26 +275,128 @@ Eigen::MatrixXd DomInteraction(const DomProjection& p, const DomBasis& basis, co
   return L;
 }
 
-Eigen::MatrixXd DomInteractionPerPixel(const GrayImage& I, const Intrinsics& k,
-                                       const DomBasis& basis, const InverseDepth& zi, int order) {
+}  // namespace
+
+Eigen::MatrixXd DomInteraction(const DomProjection& p, const DomBasis& basis, const Intrinsics& k,
+                               const Plane& plane, int order) {
+  RequireGradient(p, order);
+  const int S = order + 3, border = basis.grid.border;
+  const Eigen::MatrixXd X = Multiplier(basis.x, border, k.fx, k.cx, S),
+                        Y = Multiplier(basis.y, border, k.fy, k.cy, S);
+  const Eigen::MatrixXd Mx = p.Mx.topLeftCorner(S, S), My = p.My.topLeftCorner(S, S);
+  // 1/Z = A x + B y + C.
+  auto Z = [&](const Eigen::MatrixXd& M) -> Eigen::MatrixXd {
+    return plane.A * (X * M) + plane.B * (M * Y) + plane.C * M;
+  };
+  return Combine(X, Y, Mx, My, Z(Mx), Z(My), order);
+}
+
+Eigen::MatrixXd DomInteractionPerPixel(const GrayImage& I, const DomProjection& p,
+                                       const Intrinsics& k, const DomBasis& basis,
+                                       const InverseDepth& zi, int order) {
   const DomGrid& g = basis.grid;
   if (I.cols() != g.width || I.rows() != g.height) {
     throw MathError("orthogonal moments: image size changed since teach");
   }
+  RequireGradient(p, order);
+  const int S = order + 3, W = g.width, H = g.height;
   Eigen::MatrixXd Tx, Ty;
-  AxisFunctions(basis.x.t.topRows(order + 1), g.border, g.width, Tx, nullptr);
-  AxisFunctions(basis.y.t.topRows(order + 1), g.border, g.height, Ty, nullptr);
-  std::array<GrayImage, 6> LI;
-  ComputePhotometricInteraction(I, k, zi, kScale, LI);
-  const std::vector<std::pair<int, int>> idx = DomIndices(order);
-  Eigen::MatrixXd L(idx.size(), 6);
-  for (int c = 0; c < 6; ++c) {
-    // sum_v t_m(v) sum_u t_n(u) L_I(v, u): (H x W) (W x n), then (n x H) (H x m).
-    const Eigen::MatrixXd rows = LI[c].matrix().cast<double>() * Tx;
-    const Eigen::MatrixXd S = rows.transpose() * Ty;
-    for (size_t i = 0; i < idx.size(); ++i) L(i, c) = S(idx[i].first, idx[i].second);
+  AxisFunctions(basis.x.t.topRows(S), g.border, W, Tx, nullptr);
+  AxisFunctions(basis.y.t.topRows(S), g.border, H, Ty, nullptr);
+  const int nb = (S + 7) / 8 * 8;
+  RowMajor Bx = RowMajor::Zero(W, nb);
+  Bx.leftCols(S) = kScale * Tx;
+  int u0, u1, v0, v1;
+  Support(Bx, u0, u1);
+  Support(Ty, v0, v1);
+  // I_x / Z and I_y / Z (pixel units) on the functions' support, with the difference operator of
+  // ProjectDom's gradient (I read as 0 beyond the image, as the adjoint there reads it); a pixel
+  // without a return adds nothing (1/Z = 0, the far plane's).
+  const int w = u1 - u0, h = v1 - v0;
+  std::vector<float> gx(static_cast<size_t>(w) * h), gy(gx.size());
+  const float c1 = static_cast<float>(kDiff[4]), c2 = static_cast<float>(kDiff[5]),
+              c3 = static_cast<float>(kDiff[6]);
+  auto at = [&](int v, int u) -> float {
+    return u >= 0 && u < W && v >= 0 && v < H ? I(v, u) : 0.0f;
+  };
+  std::vector<float> iz(w);
+  const DepthImage* depth = zi.image();
+  const Plane& plane = zi.plane();
+  for (int v = v0; v < v1; ++v) {
+    float* ox = gx.data() + static_cast<size_t>(v - v0) * w;
+    float* oy = gy.data() + static_cast<size_t>(v - v0) * w;
+    if (depth != nullptr) {
+      const Eigen::Map<const Eigen::ArrayXf> z(depth->data() + static_cast<std::ptrdiff_t>(v) * W + u0, w);
+      // 1/Z for Z > 0 and 0 for Z = 0, branch-free (a depth image holds no negative Z); a NaN
+      // is no return too.
+      Eigen::Map<Eigen::ArrayXf> out(iz.data(), w);
+      out = z / (z * z).max(1e-30f);
+      if (!out.allFinite()) out = out.isFinite().select(out, 0.0f);
+    } else {
+      const double y = (v - k.cy) / k.fy;
+      for (int u = 0; u < w; ++u) {
+        iz[u] = static_cast<float>(plane.InverseDepth((u + u0 - k.cx) / k.fx, y));
+      }
+    }
+    // Columns whose 7-tap neighbourhood is inside the image, on rows whose is too: no bounds.
+    const bool inner_rows = v >= 3 && v + 3 < H;
+    const int ua = inner_rows ? std::max(u0, 3) : u1, ub = inner_rows ? std::min(u1, W - 3) : u1;
+    auto slow = [&](int u) {
+      const float dx = c1 * (at(v, u + 1) - at(v, u - 1)) + c2 * (at(v, u + 2) - at(v, u - 2)) +
+                       c3 * (at(v, u + 3) - at(v, u - 3));
+      const float dy = c1 * (at(v + 1, u) - at(v - 1, u)) + c2 * (at(v + 2, u) - at(v - 2, u)) +
+                       c3 * (at(v + 3, u) - at(v - 3, u));
+      ox[u - u0] = dx * iz[u - u0];
+      oy[u - u0] = dy * iz[u - u0];
+    };
+    for (int u = u0; u < std::min(ua, u1); ++u) slow(u);
+    if (ua < ub) {
+      using Row = Eigen::Map<const Eigen::ArrayXf>;
+      const int n = ub - ua;
+      const float* r = I.data() + static_cast<std::ptrdiff_t>(v) * W + ua;
+      const Row row(r - 3, n + 6), m1(r - W, n), m2(r - 2 * W, n), m3(r - 3 * W, n),
+          p1(r + W, n), p2(r + 2 * W, n), p3(r + 3 * W, n), q(iz.data() + (ua - u0), n);
+      Eigen::Map<Eigen::ArrayXf>(ox + (ua - u0), n) =
+          (c1 * (row.segment(4, n) - row.segment(2, n)) + c2 * (row.segment(5, n) - row.segment(1, n)) +
+           c3 * (row.segment(6, n) - row.segment(0, n))) * q;
+      Eigen::Map<Eigen::ArrayXf>(oy + (ua - u0), n) =
+          (c1 * (p1 - m1) + c2 * (p2 - m2) + c3 * (p3 - m3)) * q;
+    }
+    for (int u = std::max(ub, std::min(ua, u1)); u < u1; ++u) slow(u);
   }
-  return L;
+  // Only the rows and columns where the gradient is not zero (a uniform background has none).
+  Eigen::ArrayXf columns = Eigen::ArrayXf::Zero(w);
+  int r0 = h, r1 = 0;
+  for (int r = 0; r < h; ++r) {
+    const Eigen::Map<const Eigen::ArrayXf> a(gx.data() + static_cast<size_t>(r) * w, w),
+        b(gy.data() + static_cast<size_t>(r) * w, w);
+    const Eigen::ArrayXf m = a.abs().max(b.abs());
+    if (m.maxCoeff() > 0) {
+      r0 = std::min(r0, r);
+      r1 = r + 1;
+      columns = columns.max(m);
+    }
+  }
+  int c0 = 0, c1w = w;
+  while (c0 < c1w && !(columns(c0) > 0)) ++c0;
+  while (c1w > c0 && !(columns(c1w - 1) > 0)) --c1w;
+  if (r0 >= r1 || c0 >= c1w) r0 = r1 = c0 = c1w = 0;
+  const int hr = r1 - r0;
+  RowMajor Ax = RowMajor::Zero(hr, nb), Ay = RowMajor::Zero(hr, nb);
+  if (hr > 0) {
+    const size_t first = static_cast<size_t>(r0) * w + c0;
+    dense_kernels::ActiveKernels().project(gx.data() + first, w, hr, c1w - c0,
+                                           Bx.row(u0 + c0).data(), nb, Ax.data());
+    dense_kernels::ActiveKernels().project(gy.data() + first, w, hr, c1w - c0,
+                                           Bx.row(u0 + c0).data(), nb, Ay.data());
+  }
+  const Eigen::MatrixXd Tyv = Ty.middleRows(v0 + r0, hr);
+  const Eigen::MatrixXd ZMx = k.fx * (Ax.leftCols(S).transpose() * Tyv);
+  const Eigen::MatrixXd ZMy = k.fy * (Ay.leftCols(S).transpose() * Tyv);
+  const int border = g.border;
+  const Eigen::MatrixXd X = Multiplier(basis.x, border, k.fx, k.cx, S),
+                        Y = Multiplier(basis.y, border, k.fy, k.cy, S);
+  return Combine(X, Y, p.Mx.topLeftCorner(S, S), p.My.topLeftCorner(S, S), ZMx, ZMy, order);
 }
 
 DomImageStats ComputeDomImageStats(const GrayImage& I, const DomGrid& g) {

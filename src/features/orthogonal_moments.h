@@ -81,13 +81,17 @@ Eigen::VectorXd DomMoments(const DomProjection& p, int order);
 // the basis's order, and the projection has the gradient's moments.
 Eigen::MatrixXd DomInteraction(const DomProjection& p, const DomBasis& basis, const Intrinsics& k,
                                const Plane& plane, int order);
-// The same interaction for any depth (servo.depth, docs/direct_laws.md, "Depth"): the luminance
+// The same interaction for any depth (servo.depth, docs/domain.md, "Depth"): the luminance
 // interaction L_I(x, Z(x)) of each pixel (features/photometric_interaction.h) summed against
-// t_n(u) t_m(v). With the plane's depth it equals DomInteraction up to rounding: the gradient's
-// moments there are this sum moved onto the basis by summation by parts, with the same
-// difference operator (tests/math/depth_interaction_test.cc).
-Eigen::MatrixXd DomInteractionPerPixel(const GrayImage& I, const Intrinsics& k,
-                                       const DomBasis& basis, const InverseDepth& zi, int order);
+// t_n(u) t_m(v). Only the translational columns depend on Z: they are the sums of I_x / Z and
+// I_y / Z against the basis (the vz column through the recurrence's x t_n, as in the plane's
+// form), with the same difference operator as p's gradient; the rotational columns are the plane
+// form's, from p (I's projection with its gradient). A pixel without a return adds nothing to the
+// translational sums (1/Z = 0). With the plane's depth it equals DomInteraction to rounding:
+// summation by parts moves the same sums onto the basis (tests/math/depth_interaction_test.cc).
+Eigen::MatrixXd DomInteractionPerPixel(const GrayImage& I, const DomProjection& p,
+                                       const Intrinsics& k, const DomBasis& basis,
+                                       const InverseDepth& zi, int order);
 
 // The parameters that the paper places from the image (docs/direct_laws.md, "Parameters from the
 // image"): the intensity centroid of each image on the grid, averaged over the current and the

@@ -147,10 +147,10 @@ TEST(DepthInteraction, ThePlanesDepthImageGivesThePlanesInteraction) {
     PlaceDomParameters(f, st, st, g, qx, qy);
     const int order = 8;
     const DomBasis basis = MakeDomBasis(f, g, order + 2, qx, qy);
-    const Eigen::MatrixXd closed =
-        DomInteraction(ProjectDom(I, kK, basis, true), basis, kK, plane, order);
-    const Eigen::MatrixXd pixels = DomInteractionPerPixel(I, kK, basis, plane, order);
-    const Eigen::MatrixXd pixels_map = DomInteractionPerPixel(I, kK, basis, map, order);
+    const DomProjection p = ProjectDom(I, kK, basis, true);
+    const Eigen::MatrixXd closed = DomInteraction(p, basis, kK, plane, order);
+    const Eigen::MatrixXd pixels = DomInteractionPerPixel(I, p, kK, basis, plane, order);
+    const Eigen::MatrixXd pixels_map = DomInteractionPerPixel(I, p, kK, basis, map, order);
     dom = std::max(dom, (closed - pixels).norm() / closed.norm());
     dom_map = std::max(dom_map, (closed - pixels_map).norm() / closed.norm());
   }

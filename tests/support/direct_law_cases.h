@@ -16,6 +16,15 @@ struct DirectLawCase {
   bool arrives_at_640 = true;
 };
 
+// A law's reference tuning as --set lines (scripts/reference-tuning prints the same): luminance
+// and the hybrid law's luminance phase at ViSP's lambda = 30, dom with the mean interaction
+// matrix, the others at their defaults.
+inline std::vector<std::string> ReferenceTuning(const std::string& law) {
+  if (law == "luminance" || law == "hybrid") return {"servo.luminance.gain=30"};
+  if (law == "dom") return {"servo.interaction=mean"};
+  return {};
+}
+
 inline const std::vector<DirectLawCase>& DirectLawReferenceCases() {
   static const std::vector<DirectLawCase> cases = {
       {"pgm_extended", {"servo.law=pgm"}},

@@ -60,7 +60,7 @@ TEST(DepthSensor, RangeQuantisationAndLatency) {
 
 TEST(DepthSensor, ALawWithTheFramesDepthSeesTheNoiseAndArrives) {
   std::vector<std::string> sets = {"robot.model=raycast", "camera.width=160", "camera.height=120",
-                                   "servo.law=luminance", "servo.luminance.gain=30",
+                                   "servo.law=pgm", "servo.interaction=mean",
                                    "servo.depth=current"};
   RunOptions o;
   o.write_files = false;
@@ -69,7 +69,7 @@ TEST(DepthSensor, ALawWithTheFramesDepthSeesTheNoiseAndArrives) {
   const RunResult clean = RunServo(LoadDefaultScenario(sets), o);
   sets.push_back("perturbations.depth_sensor={noise_z2: 0.003, quantize_mm: 1, seed: 2}");
   const RunResult noisy = RunServo(LoadDefaultScenario(sets), o);
-  std::printf("[depth sensor] luminance, servo.depth current: clean %s after %d frames, %.4f mm; "
+  std::printf("[depth sensor] pgm, L the mean, servo.depth current: clean %s after %d frames, %.4f mm; "
               "noisy depth %s after %d frames, %.4f mm\n",
               clean.summary["status"].get<std::string>().c_str(), clean.iterations,
               clean.summary["final_pose_error"]["translation_norm_mm"].get<double>(),
