@@ -309,11 +309,38 @@ Eigen::MatrixXd DomInteractionPerPixel(const GrayImage& I, const DomProjection& 
   int u0, u1, v0, v1;
   Support(Bx, u0, u1);
   Support(Ty, v0, v1);
-  // I_x / Z and I_y / Z (pixel units) on the functions' support, with the difference operator of
-  // ProjectDom's gradient (I read as 0 beyond the image, as the adjoint there reads it); a pixel
-  // without a return adds nothing (1/Z = 0, the far plane's).
-  const int w = u1 - u0, h = v1 - v0;
-  std::vector<float> gx(static_cast<size_t>(w) * h), gy(gx.size());
+  // The gradient is zero but within 3 pixels of where I differs from its value at the support's
+  // corner (a uniform background has none): the rows and columns of that, on the support.
+  const float bg = I(v0, u0);
+  int r0 = H, r1 = 0, q0 = W, q1 = 0;
+  {
+    const int a0 = std::max(u0 - 3, 0), a1 = std::min(u1 + 3, W);
+    Eigen::ArrayXf columns = Eigen::ArrayXf::Zero(a1 - a0);
+    for (int v = std::max(v0 - 3, 0); v < std::min(v1 + 3, H); ++v) {
+      const Eigen::Map<const Eigen::ArrayXf> row(I.data() + static_cast<std::ptrdiff_t>(v) * W + a0,
+                                                 a1 - a0);
+      const Eigen::ArrayXf d = (row - bg).abs();
+      if (d.maxCoeff() > 0) {
+        r0 = std::min(r0, v);
+        r1 = v + 1;
+        columns = columns.max(d);
+      }
+    }
+    int c = 0;
+    while (c < a1 - a0 && !(columns(c) > 0)) ++c;
+    q0 = a0 + c;
+    c = a1 - a0;
+    while (c > 0 && !(columns(c - 1) > 0)) --c;
+    q1 = a0 + c;
+  }
+  r0 = std::max(r0 - 3, v0), r1 = std::min(r1 + 3, v1);
+  q0 = std::max(q0 - 3, u0), q1 = std::min(q1 + 3, u1);
+  if (r0 >= r1 || q0 >= q1) r0 = r1 = v0, q0 = q1 = u0;
+  // I_x / Z and I_y / Z (pixel units) there, with the difference operator of ProjectDom's
+  // gradient (I read as 0 beyond the image, as the adjoint there reads it); a pixel without a
+  // return (Z = 0) adds nothing (1/Z = 0, the far plane's).
+  const int w = q1 - q0, hr = r1 - r0;
+  std::vector<float> gx(static_cast<size_t>(w) * hr), gy(gx.size());
   const float c1 = static_cast<float>(kDiff[4]), c2 = static_cast<float>(kDiff[5]),
               c3 = static_cast<float>(kDiff[6]);
   auto at = [&](int v, int u) -> float {
@@ -322,75 +349,51 @@ Eigen::MatrixXd DomInteractionPerPixel(const GrayImage& I, const DomProjection& 
   std::vector<float> iz(w);
   const DepthImage* depth = zi.image();
   const Plane& plane = zi.plane();
-  for (int v = v0; v < v1; ++v) {
-    float* ox = gx.data() + static_cast<size_t>(v - v0) * w;
-    float* oy = gy.data() + static_cast<size_t>(v - v0) * w;
+  for (int v = r0; v < r1; ++v) {
+    float* ox = gx.data() + static_cast<size_t>(v - r0) * w;
+    float* oy = gy.data() + static_cast<size_t>(v - r0) * w;
     if (depth != nullptr) {
-      const Eigen::Map<const Eigen::ArrayXf> z(depth->data() + static_cast<std::ptrdiff_t>(v) * W + u0, w);
-      // 1/Z for Z > 0 and 0 for Z = 0, branch-free (a depth image holds no negative Z); a NaN
-      // is no return too.
-      Eigen::Map<Eigen::ArrayXf> out(iz.data(), w);
-      out = z / (z * z).max(1e-30f);
-      if (!out.allFinite()) out = out.isFinite().select(out, 0.0f);
+      const Eigen::Map<const Eigen::ArrayXf> z(depth->data() + static_cast<std::ptrdiff_t>(v) * W + q0, w);
+      // 1/Z for Z > 0 and 0 for Z = 0, branch-free (a depth image holds no negative Z).
+      Eigen::Map<Eigen::ArrayXf>(iz.data(), w) = z / (z * z).max(1e-30f);
     } else {
       const double y = (v - k.cy) / k.fy;
       for (int u = 0; u < w; ++u) {
-        iz[u] = static_cast<float>(plane.InverseDepth((u + u0 - k.cx) / k.fx, y));
+        iz[u] = static_cast<float>(plane.InverseDepth((u + q0 - k.cx) / k.fx, y));
       }
     }
     // Columns whose 7-tap neighbourhood is inside the image, on rows whose is too: no bounds.
     const bool inner_rows = v >= 3 && v + 3 < H;
-    const int ua = inner_rows ? std::max(u0, 3) : u1, ub = inner_rows ? std::min(u1, W - 3) : u1;
+    const int ua = inner_rows ? std::max(q0, 3) : q1, ub = inner_rows ? std::min(q1, W - 3) : q1;
     auto slow = [&](int u) {
       const float dx = c1 * (at(v, u + 1) - at(v, u - 1)) + c2 * (at(v, u + 2) - at(v, u - 2)) +
                        c3 * (at(v, u + 3) - at(v, u - 3));
       const float dy = c1 * (at(v + 1, u) - at(v - 1, u)) + c2 * (at(v + 2, u) - at(v - 2, u)) +
                        c3 * (at(v + 3, u) - at(v - 3, u));
-      ox[u - u0] = dx * iz[u - u0];
-      oy[u - u0] = dy * iz[u - u0];
+      ox[u - q0] = dx * iz[u - q0];
+      oy[u - q0] = dy * iz[u - q0];
     };
-    for (int u = u0; u < std::min(ua, u1); ++u) slow(u);
+    for (int u = q0; u < std::min(ua, q1); ++u) slow(u);
     if (ua < ub) {
       using Row = Eigen::Map<const Eigen::ArrayXf>;
       const int n = ub - ua;
       const float* r = I.data() + static_cast<std::ptrdiff_t>(v) * W + ua;
       const Row row(r - 3, n + 6), m1(r - W, n), m2(r - 2 * W, n), m3(r - 3 * W, n),
-          p1(r + W, n), p2(r + 2 * W, n), p3(r + 3 * W, n), q(iz.data() + (ua - u0), n);
-      Eigen::Map<Eigen::ArrayXf>(ox + (ua - u0), n) =
+          p1(r + W, n), p2(r + 2 * W, n), p3(r + 3 * W, n), q(iz.data() + (ua - q0), n);
+      Eigen::Map<Eigen::ArrayXf>(ox + (ua - q0), n) =
           (c1 * (row.segment(4, n) - row.segment(2, n)) + c2 * (row.segment(5, n) - row.segment(1, n)) +
            c3 * (row.segment(6, n) - row.segment(0, n))) * q;
-      Eigen::Map<Eigen::ArrayXf>(oy + (ua - u0), n) =
+      Eigen::Map<Eigen::ArrayXf>(oy + (ua - q0), n) =
           (c1 * (p1 - m1) + c2 * (p2 - m2) + c3 * (p3 - m3)) * q;
     }
-    for (int u = std::max(ub, std::min(ua, u1)); u < u1; ++u) slow(u);
+    for (int u = std::max(ub, std::min(ua, q1)); u < q1; ++u) slow(u);
   }
-  // Only the rows and columns where the gradient is not zero (a uniform background has none).
-  Eigen::ArrayXf columns = Eigen::ArrayXf::Zero(w);
-  int r0 = h, r1 = 0;
-  for (int r = 0; r < h; ++r) {
-    const Eigen::Map<const Eigen::ArrayXf> a(gx.data() + static_cast<size_t>(r) * w, w),
-        b(gy.data() + static_cast<size_t>(r) * w, w);
-    const Eigen::ArrayXf m = a.abs().max(b.abs());
-    if (m.maxCoeff() > 0) {
-      r0 = std::min(r0, r);
-      r1 = r + 1;
-      columns = columns.max(m);
-    }
-  }
-  int c0 = 0, c1w = w;
-  while (c0 < c1w && !(columns(c0) > 0)) ++c0;
-  while (c1w > c0 && !(columns(c1w - 1) > 0)) --c1w;
-  if (r0 >= r1 || c0 >= c1w) r0 = r1 = c0 = c1w = 0;
-  const int hr = r1 - r0;
   RowMajor Ax = RowMajor::Zero(hr, nb), Ay = RowMajor::Zero(hr, nb);
-  if (hr > 0) {
-    const size_t first = static_cast<size_t>(r0) * w + c0;
-    dense_kernels::ActiveKernels().project(gx.data() + first, w, hr, c1w - c0,
-                                           Bx.row(u0 + c0).data(), nb, Ax.data());
-    dense_kernels::ActiveKernels().project(gy.data() + first, w, hr, c1w - c0,
-                                           Bx.row(u0 + c0).data(), nb, Ay.data());
+  if (hr > 0 && w > 0) {
+    dense_kernels::ActiveKernels().project(gx.data(), w, hr, w, Bx.row(q0).data(), nb, Ax.data());
+    dense_kernels::ActiveKernels().project(gy.data(), w, hr, w, Bx.row(q0).data(), nb, Ay.data());
   }
-  const Eigen::MatrixXd Tyv = Ty.middleRows(v0 + r0, hr);
+  const Eigen::MatrixXd Tyv = Ty.middleRows(r0, hr);
   const Eigen::MatrixXd ZMx = k.fx * (Ax.leftCols(S).transpose() * Tyv);
   const Eigen::MatrixXd ZMy = k.fy * (Ay.leftCols(S).transpose() * Tyv);
   const int border = g.border;

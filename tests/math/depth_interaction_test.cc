@@ -147,12 +147,17 @@ TEST(DepthInteraction, ThePlanesDepthImageGivesThePlanesInteraction) {
     PlaceDomParameters(f, st, st, g, qx, qy);
     const int order = 8;
     const DomBasis basis = MakeDomBasis(f, g, order + 2, qx, qy);
-    const DomProjection p = ProjectDom(I, kK, basis, true);
-    const Eigen::MatrixXd closed = DomInteraction(p, basis, kK, plane, order);
-    const Eigen::MatrixXd pixels = DomInteractionPerPixel(I, p, kK, basis, plane, order);
-    const Eigen::MatrixXd pixels_map = DomInteractionPerPixel(I, p, kK, basis, map, order);
-    dom = std::max(dom, (closed - pixels).norm() / closed.norm());
-    dom_map = std::max(dom_map, (closed - pixels_map).norm() / closed.norm());
+    // The image and its inverse (dom's authors' polarity: a white background, no uniform black
+    // around the target).
+    const GrayImage flipped = 255.0f - I;
+    for (const GrayImage* im : {&I, &flipped}) {
+      const DomProjection p = ProjectDom(*im, kK, basis, true);
+      const Eigen::MatrixXd closed = DomInteraction(p, basis, kK, plane, order);
+      const Eigen::MatrixXd pixels = DomInteractionPerPixel(*im, p, kK, basis, plane, order);
+      const Eigen::MatrixXd pixels_map = DomInteractionPerPixel(*im, p, kK, basis, map, order);
+      dom = std::max(dom, (closed - pixels).norm() / closed.norm());
+      dom_map = std::max(dom_map, (closed - pixels_map).norm() / closed.norm());
+    }
   }
   std::printf("[depth] the plane's depth image against the plane: luminance %.2e, mixture %.2e, "
               "orthogonal moments %.2e (%.2e from the plane's 1/Z)\n",
