@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "core/error.h"
+#include "features/dense_feature.h"
 #include "features/dense_kernels.h"
 
 namespace pmvs {
@@ -124,6 +126,14 @@ MixtureJet ComputeMixtureJet(const GrayImage& I, const Intrinsics& k, const Inve
     HorizontalPass(ws.rows_g, ws.g, grid, ws, j.L.col(c).data(), false);
   }
   return j;
+}
+
+DenseFeatureValue DenseGaussianMixture(const GrayImage& I, const Intrinsics& k,
+                                       const InverseDepth& zi, const DenseSettings& p) {
+  const MixtureGrid grid =
+      MakeMixtureGrid(I.cols(), I.rows(), p.border_px, MixtureGridStep(p.lambda_px));
+  MixtureJet j = ComputeMixtureJet(I, k, zi, p.lambda_px, grid);
+  return {std::move(j.G), std::move(j.L)};
 }
 
 }  // namespace pmvs

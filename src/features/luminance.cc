@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "core/error.h"
+#include "features/dense_feature.h"
 
 namespace pmvs {
 namespace {
@@ -58,6 +60,12 @@ LuminanceFeature ComputeLuminance(const GrayImage& I, const Intrinsics& k, const
     }
   }
   return f;
+}
+
+DenseFeatureValue DenseLuminance(const GrayImage& I, const Intrinsics& k, const InverseDepth& zi,
+                                 const DenseSettings& p) {
+  LuminanceFeature f = ComputeLuminance(I, k, zi, p.border_px);
+  return {std::move(f.s), std::move(f.L)};
 }
 
 }  // namespace pmvs

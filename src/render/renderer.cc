@@ -185,13 +185,11 @@ void Renderer::RenderGrayDepth(const mjData* d, int camera_id, GrayImage* gray, 
   const float nf = n * f;
   depth->resize(h, w);
   for (int v = 0; v < h; ++v) {
-    const float* src = depth_.data() + static_cast<size_t>(h - 1 - v) * w;
-    float* dst = depth->data() + static_cast<size_t>(v) * w;
-    for (int u = 0; u < w; ++u) {
-      const float d = src[u];
-      const float z = nf / (f * (1.0f - d) + n * d);
-      dst[u] = d < 1.0f ? z : 0.0f;
-    }
+    const Eigen::Map<const Eigen::ArrayXf> d(depth_.data() + static_cast<size_t>(h - 1 - v) * w, w);
+    // No branch, so that it vectorises: (1 - d) 2^25 >= 2 for every float d < 1, so the factor
+    // is exactly 1 there and 0 at d = 1.
+    Eigen::Map<Eigen::ArrayXf>(depth->data() + static_cast<size_t>(v) * w, w) =
+        nf / (f * (1.0f - d) + n * d) * ((1.0f - d) * 33554432.0f).min(1.0f);
   }
 }
 

@@ -14,8 +14,10 @@
 //   - the discrete orthogonal moments of each family at the orders the order strategy uses
 //     (servo.dom: order_min 4 to order_max 8, and the cap 20 that stalls raise it to), the
 //     family's parameters placed from the image at P and held for P +- v dt;
-//   - the pure luminance of Collewet & Marchand (features/luminance.h, eq. 12-13), its gradient
-//     from ViSP's derivative filter, at the same three poses (not only fronto-parallel).
+//   - every dense feature of features/dense_feature_list.inc (the pure luminance of Collewet &
+//     Marchand, eq. 12-13, its gradient from ViSP's derivative filter; the mixture; the
+//     orthogonal moments) at its default settings, at the same three poses, with the plane's 1/Z
+//     and with the plane's depth image.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -24,6 +26,7 @@
 
 #include "core/plane_warp.h"
 #include "core/pose.h"
+#include "features/dense_feature.h"
 #include "features/gaussian_mixture.h"
 #include "features/luminance.h"
 #include "features/orthogonal_moments.h"
@@ -172,21 +175,59 @@ INSTANTIATE_TEST_SUITE_P(
              DomFamilyName(std::get<1>(info.param)) + "_" + std::to_string(std::get<2>(info.param));
     });
 
-class LuminanceFd : public ::testing::TestWithParam<int> {};
+// Every dense feature of dense_feature_list.inc (features/dense_feature.h) at its default
+// settings, with the plane's 1/Z and with the plane's depth image (servo.depth's maps).
+DepthImage PlaneDepth(const Plane& p, int W, int H) {
+  DepthImage Z(H, W);
+  for (int v = 0; v < H; ++v)
+    for (int u = 0; u < W; ++u) {
+      Z(v, u) = static_cast<float>(1 / p.InverseDepth((u - kK.cx) / kK.fx, (v - kK.cy) / kK.fy));
+    }
+  return Z;
+}
 
-TEST_P(LuminanceFd, InteractionMatchesFiniteDifferences) {
-  const PoseCase& c = Case(GetParam());
-  constexpr int kBorder = 10;
-  const LuminanceFeature f = ComputeLuminance(Render(c.c_T_o), kK, PlaneFromPose(c.c_T_o), kBorder);
+class DenseFeatureFd
+    : public ::testing::TestWithParam<std::tuple<std::string, int, bool>> {};
+
+TEST_P(DenseFeatureFd, InteractionMatchesFiniteDifferences) {
+  const std::string& name = std::get<0>(GetParam());
+  const PoseCase& c = Case(std::get<1>(GetParam()));
+  const bool map = std::get<2>(GetParam());
+  const DenseFeatureInfo* info = nullptr;
+  for (const DenseFeatureInfo& f : DenseFeatureRegistry()) {
+    if (f.name == name) info = &f;
+  }
+  ASSERT_NE(info, nullptr);
+  const GrayImage I = Render(c.c_T_o);
+  DenseSettings settings;
+  settings.reference = &I;  // parameters placed at P, held for P +- v dt
+  const Plane plane = PlaneFromPose(c.c_T_o);
+  const DepthImage Z = PlaneDepth(plane, I.cols(), I.rows());
+  const DenseFeatureValue f =
+      info->fn(I, kK, map ? InverseDepth(Z) : InverseDepth(plane), settings);
   const double err = WorstColumnError(c.c_T_o, f.L, [&](const Eigen::Isometry3d& P) {
-    return LuminanceValues(Render(P), kBorder);
+    return info->fn(Render(P), kK, plane, settings).s;
   });
-  std::printf("[fd] luminance %s (%zd pixels): %.2e\n", c.name, f.s.size(), err);
+  std::printf("[fd] %s (%s) %s, %s: %zd entries, %.2e\n", info->name.c_str(), info->law.c_str(),
+              c.name, map ? "depth image" : "plane", f.s.size(), err);
+  EXPECT_EQ(f.L.rows(), f.s.size());
   EXPECT_LT(err, kLimit);
 }
 
-INSTANTIATE_TEST_SUITE_P(Poses, LuminanceFd, ::testing::Values(0, 1, 2),
-                         [](const auto& info) { return std::string(Case(info.param).name); });
+std::vector<std::string> DenseFeatureNames() {
+  std::vector<std::string> names;
+  for (const DenseFeatureInfo& f : DenseFeatureRegistry()) names.push_back(f.name);
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Registry, DenseFeatureFd,
+    ::testing::Combine(::testing::ValuesIn(DenseFeatureNames()), ::testing::Values(0, 1, 2),
+                       ::testing::Bool()),
+    [](const auto& info) {
+      return std::get<0>(info.param) + "_" + Case(std::get<1>(info.param)).name +
+             (std::get<2>(info.param) ? "_depth_image" : "_plane");
+    });
 
 }  // namespace
 }  // namespace pmvs
