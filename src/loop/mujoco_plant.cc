@@ -28,6 +28,7 @@ std::unique_ptr<ServoWorld> CreateServoWorld(const Scenario& s) {
   so.scene_path = s.scene;
   so.texture_path = s.texture;
   so.target_width = s.target.size_m;
+  so.target_shape = s.target.shape;
   // target.pose is the physical body's pose (its face up by default: z out of the face).
   so.target_pose = TargetWorldPose(s);
   so.msaa = s.camera.msaa;

@@ -6,6 +6,7 @@
 #include "core/plane_raster.h"
 #include "core/plane_warp.h"
 #include "io/image_io.h"
+#include "schema/fields.h"
 #include "scenario/scenario_poses.h"
 
 namespace pmvs {
@@ -126,6 +127,11 @@ class RaycastPlant : public ServoPlant {
 }  // namespace
 
 std::unique_ptr<ServoPlant> MakeRaycastPlant(const Scenario& s) {
+  if (s.target.shape.kind != TargetShapeKind::kPlane) {
+    throw InputError("target.shape.kind: the ray-cast plant renders the plane only, not '" +
+                     FieldVisitor::NameOf(s.target.shape.kind, TargetShapeNames()) +
+                     "'; use robot.model free_camera or gantry");
+  }
   return std::make_unique<RaycastPlant>(s);
 }
 

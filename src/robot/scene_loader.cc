@@ -197,8 +197,19 @@ Scene LoadScene(const SceneOptions& options) {
                  fs::absolute(options.texture_path).string(), path);
     scene.target_height = options.target_width * th / tw;
   }
-  SetAttribute(&xml, "mesh", "target_mesh", "vertex",
-               TargetVertices(scene.target_width, scene.target_height), path);
+  if (options.target_shape.kind == TargetShapeKind::kPlane) {
+    SetAttribute(&xml, "mesh", "target_mesh", "vertex",
+                 TargetVertices(scene.target_width, scene.target_height), path);
+  } else {
+    const TargetMeshText mesh =
+        TargetMesh(options.target_shape, scene.target_width, scene.target_height);
+    SetAttribute(&xml, "mesh", "target_mesh", "vertex", mesh.vertex, path);
+    SetAttribute(&xml, "mesh", "target_mesh", "normal", mesh.normal, path);
+    SetAttribute(&xml, "mesh", "target_mesh", "texcoord", mesh.texcoord, path);
+    SetAttribute(&xml, "mesh", "target_mesh", "face", mesh.face, path);
+    // The floor, the black border around the target, stays 3 mm below its lowest point.
+    SetAttribute(&xml, "geom", "floor", "pos", Numbers({0, 0, mesh.min_z - 0.003}), path);
+  }
   if (options.target_pose) {
     const Eigen::Vector3d p = options.target_pose->translation();
     const Eigen::Quaterniond q(options.target_pose->rotation());

@@ -10,6 +10,8 @@
 #include <Eigen/Geometry>
 #include <mujoco/mujoco.h>
 
+#include "robot/target_surface.h"
+
 namespace pmvs {
 
 struct ModelDeleter {
@@ -33,6 +35,9 @@ struct SceneOptions {
   // The robot: the models/ file that replaces the scene's <include file="gantry.xml"/>
   // (robot/robot_list.inc). "gantry.xml" keeps the scene as written.
   std::string robot_mjcf = "gantry.xml";
+  // target.shape: the plane keeps the scene's slab; another shape replaces the target mesh's
+  // vertices, normals, texture coordinates and faces (robot/target_surface.h).
+  TargetShape target_shape;
 };
 
 struct Scene {

@@ -15,6 +15,7 @@
 #include "perturb/perturbation.h"
 #include "perturb/perturbations.h"
 #include "robot/robot_config.h"
+#include "robot/target_surface.h"
 #include "scenario/success_config.h"
 
 namespace pmvs {
@@ -41,6 +42,7 @@ struct CameraConfig {
 
 struct TargetConfig {
   double size_m = 0.4;  // width of the texture in metres; the height follows its aspect ratio
+  TargetShape shape;    // the plane, or a surface with relief (robot/target_surface.h)
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();    // world pose of the target frame
   Eigen::Vector3d rotation_deg = Eigen::Vector3d::Zero();  // R = Rx Ry Rz (ViSP vpRxyzVector)
 };

@@ -39,6 +39,14 @@ void Fields(FieldVisitor& v, CameraConfig& c) {
 
 void Fields(FieldVisitor& v, TargetConfig& t) {
   v.Double("size_m", t.size_m, Positive());
+  v.Map("shape", [&](FieldVisitor& s) {
+    s.Enum("kind", t.shape.kind, TargetShapeNames());
+    s.Double("amplitude_m", t.shape.amplitude_m, AnyFinite());
+    s.Double("angle_deg", t.shape.angle_deg, Range{0, 180, true, false, "must be a number in (0, 180]"});
+    s.Double("radius_m", t.shape.radius_m, Positive());
+    s.Double("step_m", t.shape.step_m, AnyFinite());
+    s.Int("grid", t.shape.grid, 4, 512);
+  });
   v.Map("pose", [&](FieldVisitor& pose) {
     pose.Vector("position_m", t.position_m, AnyFinite());
     pose.Vector("rotation_deg", t.rotation_deg, AnyFinite());
