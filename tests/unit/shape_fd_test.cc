@@ -1,0 +1,146 @@
+// The laws' interaction matrices with a depth map on 3D structure (docs/3d_scenes.md), against
+// finite differences of renders: the textured target draped on the relief (amplitude 5 % of the
+// 0.8 m depth) and on the fold (150 deg), rendered exactly by tests/support/surface_warp.h with
+// 3 x 3 samples per pixel, 320 x 240, at a parallel and a tilted pose. For each feature a law
+// servoes on (the photometric moments' features of eq. (30) in the dense form, and every dense
+// feature of features/dense_feature_list.inc), L computed with the render's depth map
+// (servo.depth: current) predicts (s(P + v dt) - s(P - v dt)) / (2 dt) within 2e-3 of the
+// column's norm for each of the 6 DOF: the tolerance of the plane's checks
+// (tests/math/direct_features_fd_test.cc). The surface has no depth edge (it extends beyond the
+// texture), so every pixel is away from one. The same L with the base plane's depth
+// (servo.depth: plane, the paper's assumption) is printed beside it: what the plane costs.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <functional>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "core/plane_warp.h"
+#include "core/pose.h"
+#include "features/dense_feature.h"
+#include "features/dense_moment_jets.h"
+#include "features/feature.h"
+#include "moments/moments.h"
+#include "surface_warp.h"
+#include "test_support.h"
+
+namespace pmvs {
+namespace {
+
+const Intrinsics kK{400, 400, 159.5, 119.5};
+constexpr double kTextureWidth = 0.3, kDt = 1e-3, kLimit = 2e-3;
+
+Eigen::Isometry3d Pose(double rx, double ry, double rz, Eigen::Vector3d t) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = RotationXYZ(rx, ry, rz);
+  T.translation() = t;
+  return T;
+}
+
+TargetShape Shape(const std::string& name) {
+  TargetShape s;
+  if (name == "relief") {
+    s.kind = TargetShapeKind::kRelief;
+    s.amplitude_m = 0.04;
+  } else if (name == "fold") {
+    s.kind = TargetShapeKind::kFold;
+    s.angle_deg = 150;
+  }
+  return s;
+}
+
+GrayImage Render(const TargetShape& s, const Eigen::Isometry3d& c_T_o, DepthImage* Z = nullptr) {
+  static const GrayImage tex = test::SmoothTexture(256);
+  return test::WarpSurface(tex, kTextureWidth, s, c_T_o, kK, 320, 240, 3, Z);
+}
+
+struct Value {
+  Eigen::VectorXd s;
+  Eigen::MatrixXd L;
+};
+using Feature = std::function<Value(const GrayImage&, const InverseDepth&)>;
+
+std::vector<std::pair<std::string, Feature>> Features(const GrayImage& at_P) {
+  std::vector<std::pair<std::string, Feature>> out;
+  MomentOptions o;
+  o.order = kFeatureMomentOrder;
+  const double a_star = ComputeMoments(at_P, kK, o)(0, 0);
+  out.push_back({"moments", [o, a_star](const GrayImage& I, const InverseDepth& zi) {
+                   const Moments m = ComputeMoments(I, kK, o);
+                   FeatureInput in;
+                   in.m = DenseMomentJets(m, I, kK, zi, o.intensity_scale, kFeatureMomentOrder - 1);
+                   in.mu = CentredMomentJets(in.m);
+                   in.zstar = 0.8;
+                   in.area_star = a_star;
+                   const FeatureVector f = StackFeatures(PaperFeatureNames(), in);
+                   return Value{f.s, f.L};
+                 }});
+  for (const DenseFeatureInfo& f : DenseFeatureRegistry()) {
+    out.push_back({f.name, [f, &at_P](const GrayImage& I, const InverseDepth& zi) {
+                     DenseSettings ds;
+                     ds.reference = &at_P;  // parameters placed at P, held for P +- v dt
+                     DenseFeatureValue v = f.fn(I, kK, zi, ds);
+                     return Value{v.s, v.L};
+                   }});
+  }
+  return out;
+}
+
+double WorstColumnError(const TargetShape& sh, const Eigen::Isometry3d& c_T_o,
+                        const Eigen::MatrixXd& L, const Feature& f) {
+  double worst = 0;
+  for (int k = 0; k < 6; ++k) {
+    Vector6d v = Vector6d::Zero();
+    v(k) = 1;
+    const Plane any{0, 0, 1};  // s does not depend on the depth
+    const Eigen::VectorXd fd = (f(Render(sh, MoveCamera(c_T_o, v, kDt)), any).s -
+                                f(Render(sh, MoveCamera(c_T_o, v, -kDt)), any).s) /
+                               (2 * kDt);
+    worst = std::max(worst, (fd - L.col(k)).cwiseAbs().maxCoeff() / L.col(k).norm());
+  }
+  return worst;
+}
+
+class ShapeFd : public ::testing::TestWithParam<std::tuple<std::string, int>> {};
+
+TEST_P(ShapeFd, EachLawsFeatureWithTheDepthMapMatchesFiniteDifferences) {
+  const TargetShape sh = Shape(std::get<0>(GetParam()));
+  const Eigen::Isometry3d c_T_o = std::get<1>(GetParam()) == 0
+                                      ? Pose(0, 0, 0.3, {0.02, -0.015, 0.8})
+                                      : Pose(0.2, -0.15, 0.1, {-0.03, 0.02, 0.78});
+  DepthImage Z;
+  const GrayImage I = Render(sh, c_T_o, &Z);
+  const Plane base = PlaneFromPose(c_T_o);
+  for (const auto& [name, f] : Features(I)) {
+    const double with_map = WorstColumnError(sh, c_T_o, f(I, InverseDepth(Z)).L, f);
+    const double with_plane = WorstColumnError(sh, c_T_o, f(I, InverseDepth(base)).L, f);
+    std::printf("[shape fd] %-6s pose %d %-18s: depth map %.2e, base plane %.2e\n",
+                std::get<0>(GetParam()).c_str(), std::get<1>(GetParam()), name.c_str(), with_map,
+                with_plane);
+    EXPECT_LT(with_map, kLimit) << name;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, ShapeFd,
+                         ::testing::Combine(::testing::Values("relief", "fold"),
+                                            ::testing::Values(0, 1)),
+                         [](const auto& info) {
+                           return std::get<0>(info.param) + "_pose" +
+                                  std::to_string(std::get<1>(info.param));
+                         });
+
+// On the plane the surface renderer is core/plane_warp.h's: the same image to float rounding.
+TEST(SurfaceWarp, OnThePlaneItIsThePlaneWarp) {
+  const Eigen::Isometry3d c_T_o = Pose(0.2, -0.15, 0.1, {-0.03, 0.02, 0.78});
+  PlaneWarpOptions opt;
+  opt.supersample = 3;
+  const GrayImage a = WarpPlane(test::SmoothTexture(256), kTextureWidth, c_T_o, kK, opt);
+  const GrayImage b = Render(TargetShape(), c_T_o);
+  EXPECT_LT((a - b).abs().maxCoeff(), 1e-3);
+}
+
+}  // namespace
+}  // namespace pmvs
