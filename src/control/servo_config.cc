@@ -2,6 +2,8 @@
 // block (law_params.cc).
 #include "control/servo_config.h"
 
+#include "control/depth_model.h"
+
 #include <climits>
 #include <string>
 
@@ -39,11 +41,14 @@ const std::vector<std::pair<std::string, Interaction>>& InteractionNames() {
 }
 
 const std::vector<std::pair<std::string, DepthMode>>& DepthModeNames() {
-  static const std::vector<std::pair<std::string, DepthMode>> names = {
-      {"plane", DepthMode::kPlane},
-      {"desired", DepthMode::kDesired},
-      {"current", DepthMode::kCurrent},
-      {"mean", DepthMode::kMean}};
+  static const std::vector<std::pair<std::string, DepthMode>> names = [] {
+    std::vector<std::pair<std::string, DepthMode>> out;
+    const std::vector<DepthModelInfo>& models = DepthModelRegistry();
+    for (size_t i = 0; i < models.size(); ++i) {
+      out.push_back({models[i].name, static_cast<DepthMode>(i)});
+    }
+    return out;
+  }();
   return names;
 }
 

@@ -39,7 +39,8 @@ const std::vector<std::pair<std::string, Interaction>>& InteractionNames();
 // Which images' depth is measured instead of modelled by the plane at Z* that the paper assumes
 // (docs/domain.md, "Depth"): none, the desired view's (rendered once at teach), the current
 // frame's (an RGB-D camera), or both. Each image's interaction matrix takes its own image's depth.
-enum class DepthMode { kPlane, kDesired, kCurrent, kMean };
+// The value is the model's index in control/depth_list.inc (control/depth_model.h).
+enum class DepthMode : int { kPlane = 0 };
 const std::vector<std::pair<std::string, DepthMode>>& DepthModeNames();
 
 // When the run loop stops a run (src/loop/stop_policy.h; docs/stop_rules.md). Each rule is
