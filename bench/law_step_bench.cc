@@ -193,14 +193,20 @@ const bool kRegistered = [] {
     benchmark::RegisterBenchmark(("law_step/" + name).c_str(), BM_LawStep, sets)
         ->Unit(benchmark::kMillisecond);
   }
-  // servo.depth current: the frame's depth image, every L made at every frame.
-  for (const auto& [name, sets] : laws) {
+  // servo.depth mean: each image's L with its own depth map (docs/domain.md, "Depth"). The laws
+  // whose L is the desired image's alone (luminance; moments at its default interaction) make it
+  // once at teach, so their step is the plane's; moments_mean_interaction makes the current
+  // image's L in the dense form at every frame, pgm and dom (mean interaction) too.
+  std::vector<std::pair<std::string, std::vector<std::string>>> depth_laws = laws;
+  depth_laws.push_back({"moments_mean_interaction", {"servo.law=moments", "servo.interaction=mean"}});
+  for (const auto& [name, sets] : depth_laws) {
     if (name.find("order8") != std::string::npos || name.find("first") != std::string::npos) continue;
     std::vector<std::string> depth = sets;
-    depth.push_back("servo.depth=current");
-    benchmark::RegisterBenchmark(("law_step_depth_current/" + name).c_str(), BM_LawStep, depth)
+    depth.push_back("servo.depth=mean");
+    benchmark::RegisterBenchmark(("law_step_depth_mean/" + name).c_str(), BM_LawStep, depth)
         ->Unit(benchmark::kMillisecond);
   }
+
   return true;
 }();
 
