@@ -19,6 +19,10 @@ class KeyLister final : public FieldVisitor {
   void OneOf(const std::string& key, std::string&, const std::vector<std::string>&) override {
     Value(key);
   }
+  void OneOf(const std::string& key, std::optional<std::string>&,
+             const std::vector<std::string>&) override {
+    Value(key);
+  }
   void NameList(const std::string& key, std::vector<std::string>&,
                 const std::vector<std::string>&) override {
     Value(key);

@@ -1,4 +1,4 @@
-// The keys a Fields description (schema/fields.h) names, as dotted paths: "servo.gain",
+// The keys a Fields description (schema/fields.h) names, as dotted paths: "servo.tolerance",
 // "servo.adaptive_gain.enabled"; a list's items add "[]": "perturbations.lighting[].start_s".
 // The documentation test checks each against scenarios/README.md.
 #pragma once

@@ -53,6 +53,9 @@ class FieldVisitor {
   virtual void String(const std::string& key, std::string& v, const TextCheck& check = {}) = 0;
   virtual void OneOf(const std::string& key, std::string& v,
                      const std::vector<std::string>& allowed) = 0;
+  // The same for a choice that may be unset (absent: nullopt).
+  virtual void OneOf(const std::string& key, std::optional<std::string>& v,
+                     const std::vector<std::string>& allowed) = 0;
   // Names, each from `allowed`, non-empty and without repeats.
   virtual void NameList(const std::string& key, std::vector<std::string>& v,
                         const std::vector<std::string>& allowed) = 0;
@@ -138,6 +141,22 @@ class FieldVisitor {
     OneOf(key, text, allowed);
     for (const auto& [name, value] : names) {
       if (name == text) v = value;
+    }
+  }
+  // The same for an enum that may be unset: absent reads as nullopt, nullopt writes nothing.
+  template <class E>
+  void Enum(const std::string& key, std::optional<E>& v,
+            const std::vector<std::pair<std::string, E>>& names) {
+    std::optional<std::string> text;
+    std::vector<std::string> allowed;
+    for (const auto& [name, value] : names) {
+      allowed.push_back(name);
+      if (v && value == *v) text = name;
+    }
+    OneOf(key, text, allowed);
+    v.reset();
+    for (const auto& [name, value] : names) {
+      if (text && name == *text) v = value;
     }
   }
   // The name of an enum value in `names` ("" when absent).

@@ -22,6 +22,10 @@ class JsonWriter final : public FieldVisitor {
   void OneOf(const std::string& key, std::string& v, const std::vector<std::string>&) override {
     At(key) = v;
   }
+  void OneOf(const std::string& key, std::optional<std::string>& v,
+             const std::vector<std::string>&) override {
+    if (v) At(key) = *v;
+  }
   void NameList(const std::string& key, std::vector<std::string>& v,
                 const std::vector<std::string>&) override {
     At(key) = v;
@@ -88,6 +92,10 @@ class JsonReader final : public FieldVisitor {
   }
   void OneOf(const std::string& key, std::string& v, const std::vector<std::string>&) override {
     String(key, v, {});
+  }
+  void OneOf(const std::string& key, std::optional<std::string>& v,
+             const std::vector<std::string>&) override {
+    if (const json* j = Find(key)) v = j->get<std::string>();
   }
   void NameList(const std::string& key, std::vector<std::string>& v,
                 const std::vector<std::string>&) override {

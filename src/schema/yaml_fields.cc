@@ -66,6 +66,16 @@ class YamlReader final : public FieldVisitor {
       words += (i ? ", \"" : " \"") + allowed[i] + "\"";
     Fail(ctx_, path_, node_, words + ", got " + strict_yaml::Describe(node_));
   }
+  void OneOf(const std::string& key, std::optional<std::string>& v,
+             const std::vector<std::string>& allowed) override {
+    if (!map().Has(key)) {
+      map().Get(key);  // a known key even when absent
+      return;
+    }
+    std::string t = v.value_or("");
+    map().OneOf(key, &t, allowed);
+    v = t;
+  }
   void NameList(const std::string& key, std::vector<std::string>& v,
                 const std::vector<std::string>& allowed) override {
     map().NameList(key, &v, allowed);

@@ -6,6 +6,7 @@
 #pragma once
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,15 @@ class NonDefaultFiller final : public FieldVisitor {
       }
     }
     v = allowed.back();  // a fresh list item: the last choice, unlike a list's usual first
+  }
+  // An unset choice takes the last allowed value; a set one moves on as above.
+  void OneOf(const std::string& key, std::optional<std::string>& v,
+             const std::vector<std::string>& allowed) override {
+    if (!v) {
+      v = allowed.back();
+      return;
+    }
+    OneOf(key, *v, allowed);
   }
   void NameList(const std::string&, std::vector<std::string>& v,
                 const std::vector<std::string>& allowed) override {
