@@ -1,7 +1,7 @@
 // What pmvs.Session.reset(seed, options) and Session(initial_sampler=) accept (docs/python.md,
 // "Training"), read with one-line errors naming the key (python/py_args.h):
 //   options = {"initial": {"translation_m": [x, y, z], "rotation_deg": [rx, ry, rz]},
-//              "set": ["servo.gain=0.7", ...]}
+//              "set": ["servo.moments.gain=0.7", ...]}
 // "set" takes the --set strings of the keys a reset can change, those that leave the world as it
 // is (loop/servo_session.h ServoSession::Reset): initial.*, desired.*, servo.*, success.* and
 // perturbations.*. initial_sampler is a campaign's `sampler:` block as a dict

@@ -24,11 +24,11 @@ servo:
   law: weighted_moments
   features: [xn, yn, an, sx, sy, alpha]
   dof: [vx, vy, vz, wx, wy, wz]
-  gain: 1.0
-  interaction: desired
+  moments: {gain: 1.0}
   max_iterations: 600
   tolerance: 1.0e-6
   weighted:
+    gain: 1.0
     K: 0  # automatic: ln(1e5) / r_in^4 (w <= 1e-5 on the whole border)
 output:
   frame_every: 10

@@ -22,11 +22,10 @@ servo:
   law: moments
   features: [xn, yn, an, alpha]
   dof: [vx, vy, vz, wz]
-  gain: 0.2
-  interaction: desired
   # The paper's alpha (eq. 31, on a half turn); servo.moments.alpha's default is full_turn
-  # (docs/alpha_full_turn.md).
-  moments: {alpha: half_turn}
+  # (docs/alpha_full_turn.md). The paper's lambda for the moment laws, weighted_moments's too.
+  moments: {alpha: half_turn, gain: 0.2}
+  weighted: {gain: 0.2}
   max_iterations: 3000  # lambda = 0.2 is slow: |e| falls by e^-0.2 per simulated second
   tolerance: 1.0e-6
 # In B1 the lighting of the desired image differs from the run's, and part of the texture is

@@ -28,10 +28,9 @@ servo:
   law: moments
   features: [xn, yn, an, sx, sy, alpha]
   dof: [vx, vy, vz, wx, wy, wz]
-  gain: 0.7
-  interaction: desired
   # The paper's alpha (eq. 31, on a half turn); servo.moments.alpha's default is full_turn
-  # (docs/alpha_full_turn.md).
-  moments: {alpha: half_turn}
+  # (docs/alpha_full_turn.md). The paper's lambda for the moment laws, weighted_moments's too.
+  moments: {alpha: half_turn, gain: 0.7}
+  weighted: {gain: 0.7}
   max_iterations: 1500
   tolerance: 1.0e-6

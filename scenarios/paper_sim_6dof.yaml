@@ -27,8 +27,6 @@ servo:
   law: moments
   features: [xn, yn, an, sx, sy, alpha]
   dof: [vx, vy, vz, wx, wy, wz]
-  gain: 0.5
-  interaction: desired
   # The paper's alpha (eq. 31, on a half turn); servo.moments.alpha's default is full_turn
   # (docs/alpha_full_turn.md).
   moments: {alpha: half_turn}

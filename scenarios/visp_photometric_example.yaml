@@ -25,9 +25,9 @@ initial:
   rotation_deg: [15.571190, -2.262132, 20.436442]
 servo:
   law: luminance
-  # servo.gain sets the stop windows' time constant (docs/stop_rules.md, "Windows in time
-  # constants"); the luminance law's own lambda, ViSP's 30, is servo.luminance.gain.
-  gain: 0.5
+  # The stop windows count servo.moments.gain's time constant (0.5: 2 s; docs/stop_rules.md,
+  # "Windows in time constants"); the luminance law's own lambda, ViSP's 30, is
+  # servo.luminance.gain.
   max_iterations: 600
   # The LM law with lambda = 30 at 25 Hz settles into a limit cycle of ~0.01 mm on the lagging
   # gantry: RMS intensity error 1.2e-4..2.6e-4, camera speed ~2e-4. Converged is judged there.

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""Gain sweep of the moments law: iterations and final pose error against lambda (servo.gain),
-one in-process run per gain, plotted with matplotlib.
+"""Gain sweep of a law: iterations and final pose error against its lambda (servo.moments.gain for
+the moments law, each law's own block's gain otherwise), one in-process run per gain, plotted with
+matplotlib.
 
     PYTHONPATH=build/python /usr/bin/python3 examples/python/gain_sweep.py \
         [--gains 0.1,0.2,0.35,0.5,0.75,1.0] [--size 320x240] [--out runs/gain_sweep]
@@ -18,6 +19,12 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 import pmvs  # noqa: E402
 
+# Each law's gain key (scenarios/README.md, "servo"); the hybrid law's moment phase takes the
+# moments law's.
+GAIN_KEY = {"moments": "servo.moments.gain", "hybrid": "servo.moments.gain",
+            "weighted_moments": "servo.weighted.gain", "luminance": "servo.luminance.gain",
+            "pgm": "servo.pgm.gain", "dom": "servo.dom.gain"}
+
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -34,7 +41,7 @@ def main():
     for lam in gains:
         r = pmvs.run(a.scenario, out=os.path.join(a.out, f"gain_{lam:g}"),
                      set=[f"camera.width={w}", f"camera.height={h}", f"servo.law={a.law}",
-                          f"servo.gain={lam}"])
+                          f"{GAIN_KEY.get(a.law, 'servo.moments.gain')}={lam}"])
         s = r.summary
         pe = s["final_pose_error"]
         rows.append([lam, s["status"], s["iterations"], pe["translation_norm_mm"],

@@ -30,7 +30,7 @@ class MomentsLaw(pmvs.ServoLaw):
         if "alpha" in self.names:  # an angle, defined modulo pi (eq. 31): wrap the error
             i = self.names.index("alpha")
             e[i] = math.remainder(e[i], math.pi)
-        v = -self.servo["gain"] * (self.pinv @ e)
+        v = -self.servo["moments"]["gain"] * (self.pinv @ e)
         return pmvs.Command(v=v, error=e, s=s, s_star=self.s_star)
 
 

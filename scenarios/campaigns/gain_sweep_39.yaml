@@ -58,21 +58,21 @@ sampler:
 laws: [moments]
 variants:
   - name: gain_0_1_open
-    set: [servo.gain=0.1, servo.max_iterations=7500, servo.stop.no_progress_tau=0, servo.stop.chatter_jumps=0]
+    set: [servo.moments.gain=0.1, servo.max_iterations=7500, servo.stop.no_progress_tau=0, servo.stop.chatter_jumps=0]
   - name: gain_0_2_open
-    set: [servo.gain=0.2, servo.max_iterations=3750, servo.stop.no_progress_tau=0, servo.stop.chatter_jumps=0]
+    set: [servo.moments.gain=0.2, servo.max_iterations=3750, servo.stop.no_progress_tau=0, servo.stop.chatter_jumps=0]
   - name: gain_0_5_open
-    set: [servo.gain=0.5, servo.max_iterations=1500, servo.stop.no_progress_tau=0, servo.stop.chatter_jumps=0]
+    set: [servo.moments.gain=0.5, servo.max_iterations=1500, servo.stop.no_progress_tau=0, servo.stop.chatter_jumps=0]
   - name: gain_1_0_open
-    set: [servo.gain=1.0, servo.max_iterations=750, servo.stop.no_progress_tau=0, servo.stop.chatter_jumps=0]
+    set: [servo.moments.gain=1.0, servo.max_iterations=750, servo.stop.no_progress_tau=0, servo.stop.chatter_jumps=0]
   - name: gain_0_1
-    set: [servo.gain=0.1, servo.max_iterations=7500]
+    set: [servo.moments.gain=0.1, servo.max_iterations=7500]
   - name: gain_0_2
-    set: [servo.gain=0.2, servo.max_iterations=3750]
+    set: [servo.moments.gain=0.2, servo.max_iterations=3750]
   - name: gain_0_5
-    set: [servo.gain=0.5, servo.max_iterations=1500]
+    set: [servo.moments.gain=0.5, servo.max_iterations=1500]
   - name: gain_1_0
-    set: [servo.gain=1.0, servo.max_iterations=750]
+    set: [servo.moments.gain=1.0, servo.max_iterations=750]
 success:
   translation_mm: 1.0
   rotation_deg: 0.1

@@ -23,8 +23,8 @@ servo:
   law: moments
   features: [xn, yn, an, alpha]
   dof: [vx, vy, vz, wz]
-  gain: 0.2
-  interaction: desired
+  moments: {gain: 0.2}
+  weighted: {gain: 0.2}  # for scripts/robustness --law weighted_moments
   max_iterations: 2400
   tolerance: 1.0e-6
 output:

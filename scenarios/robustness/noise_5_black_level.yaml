@@ -22,11 +22,10 @@ servo:
   law: moments
   features: [xn, yn, an, sx, sy, alpha]
   dof: [vx, vy, vz, wx, wy, wz]
-  gain: 1.0
-  interaction: desired
+  weighted: {gain: 1.0}  # for scripts/robustness --law weighted_moments
   max_iterations: 900
   tolerance: 1.0e-6
-  moments: {black_level: 8}
+  moments: {black_level: 8, gain: 1.0}
 output:
   frame_every: 0
 perturbations:

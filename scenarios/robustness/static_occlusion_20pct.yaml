@@ -21,8 +21,8 @@ servo:
   law: moments
   features: [xn, yn, an, sx, sy, alpha]
   dof: [vx, vy, vz, wx, wy, wz]
-  gain: 1.0
-  interaction: desired
+  moments: {gain: 1.0}
+  weighted: {gain: 1.0}  # for scripts/robustness --law weighted_moments
   max_iterations: 900
   tolerance: 1.0e-6
 output:

@@ -17,6 +17,17 @@ def _fmt(v):
     return str(v)
 
 
+# The block of servo whose `gain` is the law's lambda (scenarios/README.md, "servo"); the hybrid
+# law's is its moment phase's.
+GAIN_BLOCK = {"moments": "moments", "hybrid": "moments", "weighted_moments": "weighted",
+              "luminance": "luminance", "pgm": "pgm", "dom": "dom"}
+
+
+def law_gain(servo):
+    """The run's law's gain from the scenario's servo block (a runtime law: the moments law's)."""
+    return servo.get(GAIN_BLOCK.get(servo.get("law"), "moments"), {}).get("gain")
+
+
 def summary_rows(summary):
     """(key, value) rows for the table: status, iterations, errors, timing, key scenario values."""
     s = summary
@@ -42,8 +53,8 @@ def summary_rows(summary):
     rows += [
         ("scenario", sc.get("name")),
         ("description", sc.get("description")),
-        ("law / interaction", f"{servo.get('law')} / {servo.get('interaction')}"),
-        ("gain", servo.get("gain")),
+        ("law / interaction", f"{servo.get('law')} / {s.get('interaction')}"),
+        ("gain", law_gain(servo)),
         ("tolerance", servo.get("tolerance")),
         ("max iterations", servo.get("max_iterations")),
         ("initial pose (translation m, rotation deg)",

@@ -2,8 +2,8 @@
 // discrete orthogonal moments", arXiv 2304.14012, 2023; the moments and their interaction matrix:
 // features/orthogonal_moments.h): s = the moments phi_nm, n + m <= order, of the current image,
 // s* those of the taught image in the same basis, v = -lambda pinv(L) (s - s*) with L at the
-// desired pose, the current one or their mean (servo.interaction; the paper's is the mean, with
-// the current depth from an RGB-D camera: here the simulator's plane).
+// desired pose, the current one or their mean (servo.interaction; unset, the mean: the paper's,
+// with the current depth from an RGB-D camera, here the simulator's plane).
 // The paper's strategies (docs/direct_laws.md, "The order strategy", "Parameters from the image"):
 //   - the order rises from order_min to order_max as the mean squared intensity error e falls:
 //       order = round(order_min + (order_max - order_min) t),  e0 the first frame's error,
@@ -73,7 +73,7 @@ struct DomParams {
   double order_growth = 1.2;
   DomSchedule order_schedule = DomSchedule::kExponential;
   int border_px = 10;
-  double gain = 0.5;  // the law's lambda (the paper's; servo.gain is not used)
+  double gain = 0.5;           // the law's lambda (the paper's)
   double tolerance = 2e-5;     // converged when the RMS intensity error (on [0, 1]) is below
 };
 
@@ -142,12 +142,15 @@ DomBasis Truncated(const DomBasis& b, int order) {
 class DomLaw : public ServoLaw {
  public:
   explicit DomLaw(const ServoConfig& c)
-      : config_(c), p_(c.law_params.Get<DomParams>()), mask_(DofMask(c.dof)),
-        family_(p_.family) {}
+      : config_(c),
+        p_(c.law_params.Get<DomParams>()),
+        mask_(DofMask(c.dof)),
+        family_(p_.family),
+        interaction_(c.interaction.value_or(Interaction::kMean)) {}
 
-  DepthNeeds DepthNeeded() const override {
-    return DepthNeedsOf(config_.depth, config_.interaction);
-  }
+  DepthNeeds DepthNeeded() const override { return DepthNeedsOf(config_.depth, interaction_); }
+  // servo.interaction, the mean when unset (docs/direct_laws.md, "Reference tunings").
+  std::optional<Interaction> InteractionUsed() const override { return interaction_; }
 
   void Teach(const GrayImage& desired, const Intrinsics& k, const TaughtDepth& depth) override {
     desired_ = desired;
@@ -181,7 +184,7 @@ class DomLaw : public ServoLaw {
     if (inverted()) flipped = 255.0f - *f.image;
     const GrayImage& image = inverted() ? flipped : *f.image;
     // The basis of this frame, and the taught image's sums in it.
-    const Interaction mode = config_.interaction;
+    const Interaction mode = interaction_;
     const bool need_current_L = mode != Interaction::kDesired;
     DomAxisParameters qx, qy;
     DomBasis basis;
@@ -287,6 +290,7 @@ class DomLaw : public ServoLaw {
   DomParams p_;
   std::array<bool, 6> mask_;
   DomFamily family_;
+  Interaction interaction_;
   GrayImage desired_;
   GrayImage desired_features_;  // 255 - desired_ with polarity inverted
   Intrinsics k_;

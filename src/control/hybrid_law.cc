@@ -3,6 +3,8 @@
 // once, when |s - s*| of the moments falls below servo.hybrid.switch_feature_error, or the RMS
 // image error (on [0, 1]) below servo.hybrid.switch_image_error when that is set (> 0). The
 // moment features are logged throughout; phase and switch iteration go to log.csv and summary.json.
+// Each phase is its registered law with its own block: servo.moments (its gain too) and
+// servo.luminance.
 #include "control/servo_law.h"
 #include "schema/fields.h"
 
@@ -91,6 +93,11 @@ class HybridLaw : public ServoLaw {
   }
 
   std::vector<std::string> Warnings() const override { return moments_->Warnings(); }
+  // The moment phase's: its windows and its interaction matrix.
+  std::optional<double> TimeConstantGain() const override { return moments_->TimeConstantGain(); }
+  std::optional<Interaction> InteractionUsed() const override {
+    return moments_->InteractionUsed();
+  }
 
  private:
   HybridParams p_;

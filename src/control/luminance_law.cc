@@ -1,8 +1,8 @@
 // Photometric (pure luminance) servoing, Collewet & Marchand (2011): s = I over the image minus a
 // border, L_I of eq. (13) at the desired pose, and the Levenberg-Marquardt-like law
 //   v = -lambda (H + mu diag(H))^-1 L^T (I - I*),  H = L^T L,
-// with mu scheduled from mu_initial to mu_final at switch_iteration (ViSP's
-// photometricVisualServoing example: lambda 30, mu 0.01 then 1e-4 after 90 iterations), or the
+// with mu scheduled from mu_initial to mu_final at switch_iteration (the defaults are ViSP's
+// photometricVisualServoing example's: lambda 30, mu 0.01 then 1e-4 after 90 iterations), or the
 // Gauss-Newton variant (mu = 0). Intensities stay in gray levels 0..255 as in ViSP; the reported
 // error norm is the RMS intensity error on the [0, 1] scale.
 #include <climits>
@@ -36,7 +36,7 @@ struct LuminanceParams {
   double mu_final = 1e-4;
   double tolerance = 2e-5;     // converged when the RMS intensity error (on [0, 1]) is below this
   int switch_iteration = 90;   // iteration at which mu goes from mu_initial to mu_final
-  std::optional<double> gain;  // lambda of the luminance law; unset = servo.gain
+  double gain = 30;            // lambda of the luminance law (ViSP's photometric example's)
   LuminanceMethod method = LuminanceMethod::kLevenbergMarquardt;
 };
 
@@ -56,10 +56,11 @@ class LuminanceLaw : public ServoLaw {
   void Teach(const GrayImage& desired, const Intrinsics& k, const TaughtDepth& depth) override;
   ServoCommand Step(const ServoFrame& f) override;
   std::vector<std::string> FeatureNames() const override { return {}; }
-  // L is the desired image's alone.
+  // L is the desired image's alone, whatever servo.interaction says.
   DepthNeeds DepthNeeded() const override {
     return DepthNeedsOf(config_.depth, Interaction::kDesired);
   }
+  std::optional<Interaction> InteractionUsed() const override { return Interaction::kDesired; }
 
  private:
   // L at the desired image with the depth of servo.depth (servo_law.h, DesiredImageDepth).
@@ -110,8 +111,7 @@ ServoCommand LuminanceLaw::Step(const ServoFrame& f) {
   const bool lm = p_.method == LuminanceMethod::kLevenbergMarquardt;
   const double mu = !lm ? 0.0 : (iterations_ < p_.switch_iteration ? p_.mu_initial : p_.mu_final);
   ++iterations_;
-  const double lambda = p_.gain.value_or(ServoGain(config_, out.error_norm));
-  const DenseStep step = SolveDenseStep(H_, L_.transpose() * e, mu, lambda);
+  const DenseStep step = SolveDenseStep(H_, L_.transpose() * e, mu, p_.gain);
   if (!AcceptDenseStep(step, "luminance Hessian", out)) return out;
   out.v = UnmaskTwist(step.x, mask_);
   return out;

@@ -50,14 +50,23 @@ void Fields(FieldVisitor& v, MomentParams& p) {
   v.Bool("intensity_compensation", p.intensity_compensation);
   v.Double("black_level", p.black_level,
            Range{0, 255, false, true, "must be a number of gray levels in [0, 255)"});
+  v.Double("gain", p.gain, Positive());
 }
 
-MomentFeatureLaw::MomentFeatureLaw(const ServoConfig& c)
-    : config_(c), p_(c.law_params.Get<MomentParams>()), mask_(DofMask(c.dof)) {
+MomentFeatureLaw::MomentFeatureLaw(const ServoConfig& c, double gain)
+    : config_(c),
+      p_(c.law_params.Get<MomentParams>()),
+      mask_(DofMask(c.dof)),
+      gain_(gain),
+      interaction_(c.interaction.value_or(Interaction::kDesired)) {
   for (const std::string& f : c.features) FindFeature(f);  // unknown names fail early
   const auto alpha = std::find(c.features.begin(), c.features.end(), "alpha");
   if (alpha != c.features.end()) alpha_index_ = static_cast<int>(alpha - c.features.begin());
   alpha_effective_ = FieldVisitor::NameOf(p_.alpha, AlphaModeNames());
+}
+
+std::optional<double> MomentFeatureLaw::TimeConstantGain() const {
+  return config_.adaptive_gain.enabled ? config_.adaptive_gain.at_infinity : gain_;
 }
 
 std::vector<std::string> MomentFeatureLaw::DiagnosticNames() const {
@@ -182,7 +191,7 @@ ServoCommand MomentFeatureLaw::Step(const ServoFrame& f) {
   out.s_star = s_star_.s;
   const double visible = VisibleArea(*image, f.k, m);
   if (!TargetVisible(visible, visible_star_, config_.lost_m00_fraction, out)) return out;
-  const bool need_current = config_.interaction != Interaction::kDesired;
+  const bool need_current = interaction_ != Interaction::kDesired;
   FeatureInput in;
   if (!DepthNeeded().per_frame) {
     const Plane plane = need_current && f.true_plane ? *f.true_plane : Plane{0, 0, 1 / zstar_};
@@ -211,11 +220,12 @@ ServoCommand MomentFeatureLaw::Step(const ServoFrame& f) {
   // L_ is the matrix of this step, kept for InteractionMatrix(); assigned in place, so the frame
   // loop allocates nothing for it after the first frame.
   Eigen::MatrixXd& L = L_;
-  if (config_.interaction == Interaction::kCurrent) L = s.L;
-  else if (config_.interaction == Interaction::kMean) L = 0.5 * (s.L + s_star_.L);
+  if (interaction_ == Interaction::kCurrent) L = s.L;
+  else if (interaction_ == Interaction::kMean) L = 0.5 * (s.L + s_star_.L);
   else L = s_star_.L;
   if (!AllFinite(out.e, L, "features or interaction matrix", out)) return out;
-  const TwistSolution sol = SolveTwist(L, out.e, mask_, ServoGain(config_, out.error_norm));
+  const TwistSolution sol =
+      SolveTwist(L, out.e, mask_, ServoGain(config_.adaptive_gain, gain_, out.error_norm));
   if (!AcceptTwist(sol, "interaction matrix", out)) return out;
   out.phase = Phase();
   return out;

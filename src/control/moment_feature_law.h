@@ -23,7 +23,8 @@ enum class AlphaMode { kFullTurn, kFullTurnVisp, kHalfTurn };
 const std::vector<std::pair<std::string, AlphaMode>>& AlphaModeNames();
 
 // servo.moments: the moment laws' own keys (moments, weighted_moments and the hybrid law's moment
-// phase read them; scenarios/README.md).
+// phase read them; scenarios/README.md), and the moments law's gain (the hybrid law's moment phase
+// too; weighted_moments has its own, servo.weighted.gain).
 struct MomentParams {
   AlphaMode alpha = AlphaMode::kFullTurn;
   // Estimate a global intensity gain between the desired and current images (ratio of the 90th
@@ -32,12 +33,15 @@ struct MomentParams {
   // Pixels whose 5 x 5 mean is at most black_level gray levels are background and set to 0 before
   // the moments, in I* and I alike (core/dark_background.h). 0 = off.
   double black_level = 0.0;
+  double gain = 0.5;  // lambda in v = -lambda pinv(L) (s - s*) (eq. 35)
 };
 void Fields(FieldVisitor& v, MomentParams& p);
 
 class MomentFeatureLaw : public ServoLaw {
  public:
-  explicit MomentFeatureLaw(const ServoConfig& c);
+  // gain: the law's lambda (servo.moments.gain or servo.weighted.gain), unless the adaptive gain
+  // is enabled.
+  MomentFeatureLaw(const ServoConfig& c, double gain);
   void Teach(const GrayImage& desired, const Intrinsics& k, const TaughtDepth& depth) final;
   ServoCommand Step(const ServoFrame& f) final;
   std::vector<std::string> FeatureNames() const final { return config_.features; }
@@ -46,9 +50,11 @@ class MomentFeatureLaw : public ServoLaw {
   // With full-turn alpha: what decided its branch at each frame (docs/alpha_full_turn.md).
   std::vector<std::string> DiagnosticNames() const override;
   Eigen::MatrixXd InteractionMatrix() const override { return L_; }
-  DepthNeeds DepthNeeded() const override {
-    return DepthNeedsOf(config_.depth, config_.interaction);
-  }
+  DepthNeeds DepthNeeded() const override { return DepthNeedsOf(config_.depth, interaction_); }
+  // servo.interaction, desired when unset.
+  std::optional<Interaction> InteractionUsed() const override { return interaction_; }
+  // The law's gain, or the adaptive gain's at_infinity.
+  std::optional<double> TimeConstantGain() const override;
 
  protected:
   // Called once at teach time, before any moments (e.g. to size a weight to the image).
@@ -72,6 +78,8 @@ class MomentFeatureLaw : public ServoLaw {
   ServoConfig config_;
   MomentParams p_;
   std::array<bool, 6> mask_;
+  double gain_;
+  Interaction interaction_;
   // Builds the features' input with the law's taught state (full-turn alpha's reference).
   FeatureInput Input(const Moments& m, const Plane& plane) const;
   // The same with the dense jets of `image` (whose moments m are) at the depth zi

@@ -8,7 +8,8 @@ namespace {
 
 class MomentsLaw : public MomentFeatureLaw {
  public:
-  using MomentFeatureLaw::MomentFeatureLaw;
+  explicit MomentsLaw(const ServoConfig& c)
+      : MomentFeatureLaw(c, c.law_params.Get<MomentParams>().gain) {}
 
  protected:
   Moments ImageMoments(const GrayImage& image, const Intrinsics& k) const override {

@@ -51,7 +51,7 @@ struct PgmParams {
   double mu_initial = 0.01;
   double mu_final = 1e-4;
   int switch_iteration = 90;
-  double gain = 30;  // the law's lambda (ViSP's photometric example's; servo.gain is not used)
+  double gain = 30;  // the law's lambda (ViSP's photometric example's)
   // The extended control's gain on the spread (1/s): dlambda/dt = -spread_gain dlambda, where
   // dlambda is the Gauss-Newton step's spread component (docs/direct_laws.md, "The spread's gain").
   double spread_gain = 2.0;
@@ -79,12 +79,15 @@ void Fields(FieldVisitor& v, PgmParams& p) {
 class PgmLaw : public ServoLaw {
  public:
   explicit PgmLaw(const ServoConfig& c)
-      : config_(c), p_(c.law_params.Get<PgmParams>()), mask_(DofMask(c.dof)),
-        extended_(p_.spread == PgmSpread::kExtended) {}
+      : config_(c),
+        p_(c.law_params.Get<PgmParams>()),
+        mask_(DofMask(c.dof)),
+        extended_(p_.spread == PgmSpread::kExtended),
+        interaction_(c.interaction.value_or(Interaction::kDesired)) {}
 
-  DepthNeeds DepthNeeded() const override {
-    return DepthNeedsOf(config_.depth, config_.interaction);
-  }
+  DepthNeeds DepthNeeded() const override { return DepthNeedsOf(config_.depth, interaction_); }
+  // servo.interaction, desired when unset.
+  std::optional<Interaction> InteractionUsed() const override { return interaction_; }
 
   void Teach(const GrayImage& desired, const Intrinsics& k, const TaughtDepth& depth) override {
     desired_ = desired;
@@ -159,7 +162,7 @@ class PgmLaw : public ServoLaw {
   // recomputed when lambda moved by jacobian_refresh of itself or the grid changed) or at the
   // current one (every frame).
   void UpdateJacobian(const ServoFrame& f, const MixtureGrid& grid) {
-    const Interaction mode = config_.interaction;
+    const Interaction mode = interaction_;
     const bool stale = jacobian_lambda_ < 0 || grid.step != jacobian_step_ ||
                        std::abs(lambda_ - jacobian_lambda_) > p_.jacobian_refresh * jacobian_lambda_;
     const DepthImage* desired_map = desired_depth_.size() ? &desired_depth_ : nullptr;
@@ -193,6 +196,7 @@ class PgmLaw : public ServoLaw {
   PgmParams p_;
   std::array<bool, 6> mask_;
   bool extended_;
+  Interaction interaction_;
   GrayImage desired_;
   Intrinsics k_;
   Plane plane_;

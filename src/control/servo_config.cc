@@ -72,7 +72,6 @@ void Fields(FieldVisitor& v, ServoConfig& s) {
   v.OneOf("law", s.law, ServoLawNames());  // runtime laws too (servo_law.h)
   v.NameList("features", s.features, FeatureNames());
   v.NameList("dof", s.dof, kDof);
-  v.Double("gain", s.gain, Positive());
   v.Struct("adaptive_gain", s.adaptive_gain);
   v.Enum("interaction", s.interaction, InteractionNames());
   v.Enum("depth", s.depth, DepthModeNames());

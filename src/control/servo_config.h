@@ -1,7 +1,7 @@
-// The `servo` block of a scenario: what every law shares. A law's own parameters (servo.luminance,
-// servo.hybrid, servo.weighted) are its block in law_params (control/law_params.h), defined in the
-// law's file. Fields (servo_config.cc) describes the keys (docs/schema.md); scenarios/README.md
-// documents them.
+// The `servo` block of a scenario: what every law shares. A law's own parameters (servo.moments,
+// servo.luminance, servo.hybrid, servo.weighted, ...), its gain among them, are its block in
+// law_params (control/law_params.h), defined in the law's file. Fields (servo_config.cc) describes
+// the keys (docs/schema.md); scenarios/README.md documents them.
 #pragma once
 #include <optional>
 #include <string>
@@ -14,7 +14,8 @@ namespace pmvs {
 
 class FieldVisitor;
 
-// ViSP's vpAdaptiveGain: lambda(x) = (l0 - linf) exp(-l0' x / (l0 - linf)) + linf, x = |e|.
+// ViSP's vpAdaptiveGain: lambda(x) = (l0 - linf) exp(-l0' x / (l0 - linf)) + linf, x = |e|. It
+// replaces the moment laws' gains (servo.moments.gain, servo.weighted.gain) when enabled.
 struct AdaptiveGainConfig {
   bool enabled = false;
   double at_zero = 1.666;
@@ -32,7 +33,8 @@ struct BorderConfig {
 };
 
 // Which interaction matrix a law uses: at the desired pose (the paper's L_s*), at the current one
-// (with the simulator's true plane), or the mean of the two.
+// (with the simulator's true plane), or the mean of the two. servo.interaction unset: the law's own
+// (ServoLaw::InteractionUsed; desired, but mean for dom, whose reference tuning it is).
 enum class Interaction { kDesired, kCurrent, kMean };
 const std::vector<std::pair<std::string, Interaction>>& InteractionNames();
 
@@ -80,9 +82,8 @@ struct ServoConfig {
   std::string law = "moments";  // a name in the control laws' registry (law_list.inc)
   std::vector<std::string> features = PaperFeatureNames();  // from the feature registry
   std::vector<std::string> dof = {"vx", "vy", "vz", "wx", "wy", "wz"};
-  double gain = 0.5;  // lambda
   AdaptiveGainConfig adaptive_gain;
-  Interaction interaction = Interaction::kDesired;
+  std::optional<Interaction> interaction;  // unset: the law's own (ServoLaw::InteractionUsed)
   DepthMode depth = DepthMode::kPlane;
   int max_iterations = 1500;
   double tolerance = 1e-6;       // converged when |s - s*| < tolerance

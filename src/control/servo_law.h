@@ -104,8 +104,12 @@ class ServoLaw {
   // full-turn alpha whose taught image cannot pick a branch.
   virtual std::vector<std::string> Warnings() const { return {}; }
   // The lambda of the law's time constant tau = 1 / lambda, which the stop windows are counted in
-  // (docs/stop_rules.md, "Windows in time constants"); nullopt: servo.gain (LawGain).
+  // (docs/stop_rules.md, "Windows in time constants"); nullopt: servo.moments.gain's (LawGain).
   virtual std::optional<double> TimeConstantGain() const { return std::nullopt; }
+  // The interaction matrix the law steps with: servo.interaction, or, unset, the law's own
+  // (desired; dom's is mean). summary.json's `interaction`; nullopt for a law without the choice
+  // (a runtime law).
+  virtual std::optional<Interaction> InteractionUsed() const { return std::nullopt; }
   // The interaction matrix of ServoCommand::s at the last Step (n x 6), for pmvs.Session's
   // observation; empty for a law without one (the dense laws, whose features are the image).
   // A copy: not called in the run loop.
@@ -115,8 +119,9 @@ class ServoLaw {
   virtual DepthNeeds DepthNeeded() const { return {}; }
 };
 
-// The law's TimeConstantGain, or servo.gain; with the adaptive gain its smallest value,
-// at_infinity, the slowest time constant.
+// The law's TimeConstantGain, or else servo.moments.gain (the dense laws, whose own gains scale a
+// Gauss-Newton step, and runtime laws); with the adaptive gain its smallest value, at_infinity,
+// the slowest time constant.
 double LawGain(const ServoLaw& law, const ServoConfig& config);
 
 using ServoLawFactory = std::unique_ptr<ServoLaw> (*)(const ServoConfig& config);

@@ -3,6 +3,7 @@
 #include <Eigen/SVD>
 #include <cmath>
 
+#include "control/moment_feature_law.h"
 #include "control/servo_law.h"
 #include "core/error.h"
 
@@ -21,9 +22,8 @@ std::array<bool, 6> DofMask(const std::vector<std::string>& dof) {
   return mask;
 }
 
-double ServoGain(const ServoConfig& c, double error_norm) {
-  const AdaptiveGainConfig& g = c.adaptive_gain;
-  if (!g.enabled) return c.gain;
+double ServoGain(const AdaptiveGainConfig& g, double gain, double error_norm) {
+  if (!g.enabled) return gain;
   const double span = g.at_zero - g.at_infinity;
   if (span <= 0) return g.at_infinity;
   return span * std::exp(-g.slope_at_zero * error_norm / span) + g.at_infinity;
@@ -31,7 +31,8 @@ double ServoGain(const ServoConfig& c, double error_norm) {
 
 double LawGain(const ServoLaw& law, const ServoConfig& c) {
   if (const std::optional<double> g = law.TimeConstantGain()) return *g;
-  return c.adaptive_gain.enabled ? c.adaptive_gain.at_infinity : c.gain;
+  return c.adaptive_gain.enabled ? c.adaptive_gain.at_infinity
+                                 : c.law_params.Get<MomentParams>().gain;
 }
 
 TwistSolution SolveTwist(const Eigen::MatrixXd& L, const Eigen::VectorXd& e,

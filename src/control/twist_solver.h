@@ -14,8 +14,9 @@ namespace pmvs {
 // Mask of the controlled twist components from names vx vy vz wx wy wz (InputError otherwise).
 std::array<bool, 6> DofMask(const std::vector<std::string>& dof);
 
-// lambda(|e|) = (l0 - linf) exp(-l0' |e| / (l0 - linf)) + linf when enabled, else gain.
-double ServoGain(const ServoConfig& c, double error_norm);
+// The moment laws' lambda: (l0 - linf) exp(-l0' |e| / (l0 - linf)) + linf with the adaptive gain
+// enabled, else the law's constant gain (servo.moments.gain, servo.weighted.gain).
+double ServoGain(const AdaptiveGainConfig& adaptive, double gain, double error_norm);
 
 struct TwistSolution {
   Vector6d v = Vector6d::Zero();

@@ -22,21 +22,24 @@
 namespace pmvs {
 namespace {
 
-// servo.weighted: K = 0 means automatic (above; docs/weighted_moments.md).
+// servo.weighted: K = 0 means automatic (above; docs/weighted_moments.md); the law's lambda.
 struct WeightedParams {
   double K = 0.0;
   double border_weight = 0.05;
+  double gain = 0.5;
 };
 
 void Fields(FieldVisitor& v, WeightedParams& w) {
   v.Double("K", w.K, NonNegative());
   v.Double("border_weight", w.border_weight, Range{0, 1, true, true, "must be a number in (0, 1)"});
+  v.Double("gain", w.gain, Positive());
 }
 
 class WeightedMomentsLaw : public MomentFeatureLaw {
  public:
   explicit WeightedMomentsLaw(const ServoConfig& c)
-      : MomentFeatureLaw(c), p_(c.law_params.Get<WeightedParams>()) {}
+      : MomentFeatureLaw(c, c.law_params.Get<WeightedParams>().gain),
+        p_(c.law_params.Get<WeightedParams>()) {}
 
   nlohmann::json Summary() const override {
     nlohmann::json j = MomentFeatureLaw::Summary();

@@ -281,8 +281,12 @@ nlohmann::json Summarize(State& r, StopVerdict verdict, int iterations) {
   s["robot_model"] = r.sc.robot.model;
   s["twist_tracking"] = r.recorder.TrackingJson();
   s["border_touch_frames"] = r.recorder.border_frames();
+  const std::optional<Interaction> interaction = r.law->InteractionUsed();
+  nlohmann::json interaction_name;  // null for a law without the choice (a runtime law)
+  if (interaction) interaction_name = FieldVisitor::NameOf(*interaction, InteractionNames());
+  s["interaction"] = interaction_name;
   s["interaction_uses_true_plane"] =
-      r.sc.servo.interaction != Interaction::kDesired && r.sc.servo.depth == DepthMode::kPlane;
+      interaction && *interaction != Interaction::kDesired && r.sc.servo.depth == DepthMode::kPlane;
   s["depth"] = FieldVisitor::NameOf(r.sc.servo.depth, DepthModeNames());
   s["timing"] = r.recorder.TimingJson();
   const Intrinsics& k = w.intrinsics();

@@ -65,7 +65,7 @@ struct StopWindows {
   int trend = 0;  // kTrendTau, kCauseTau in frames
   int cause = 0;
 };
-// gain: the law's lambda (ServoLaw::TimeConstantGain, or servo.gain).
+// gain: the law's lambda (LawGain: ServoLaw::TimeConstantGain, or servo.moments.gain).
 StopWindows MakeStopWindows(const StopConfig& c, double gain, double frame_period_s);
 nlohmann::json ToJson(const StopWindows& w);
 

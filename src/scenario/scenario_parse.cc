@@ -73,6 +73,36 @@ void MoveDeprecatedMomentKeys(YAML::Node root, const std::string& source) {
   }
 }
 
+// servo.gain, the moment laws' gain before each law had its own: read for this release as
+// servo.moments.gain and servo.weighted.gain, with a one-line deprecation warning on stderr
+// (scenarios/README.md, "servo"). Given beside either new key it is an error naming both, since
+// one of the two values would be dropped. It does not set servo.luminance.gain (30).
+void MoveDeprecatedGain(YAML::Node root, const Context& ctx) {
+  YAML::Node servo = root["servo"];
+  if (!servo || !servo.IsMap() || !servo["gain"]) return;
+  const YAML::Node gain = servo["gain"];
+  strict_yaml::ReadDouble(ctx, gain, "servo.gain", Positive());  // its errors name the old key
+  for (const char* block : {"moments", "weighted"}) {
+    const YAML::Node b = servo[block];
+    if (b && b.IsMap() && b["gain"]) {
+      Fail(ctx, "servo.gain", gain,
+           std::string("given with servo.") + block +
+               ".gain; servo.gain is deprecated (it sets servo.moments.gain and "
+               "servo.weighted.gain): give the new keys only");
+    }
+  }
+  for (const char* block : {"moments", "weighted"}) {
+    if (!servo[block] || !servo[block].IsMap()) servo[block] = YAML::Node(YAML::NodeType::Map);
+    servo[block]["gain"] = gain;
+  }
+  servo.remove("gain");
+  std::fprintf(stderr,
+               "pmvs: warning: %s: servo.gain is deprecated, read as servo.moments.gain and "
+               "servo.weighted.gain (the luminance law's gain is servo.luminance.gain, 30 by "
+               "default; the old key goes in the next release)\n",
+               ctx.source.c_str());
+}
+
 Scenario ParseTree(YAML::Node root, const std::string& source, const fs::path& scenario_dir,
                    const std::vector<std::string>& sets) {
   Context ctx{source, {}};
@@ -81,6 +111,7 @@ Scenario ParseTree(YAML::Node root, const std::string& source, const fs::path& s
     Fail(ctx, "", root, "a scenario must be a YAML map, got " + strict_yaml::Describe(root));
   strict_yaml::ApplyOverrides(root, sets, &ctx);
   MoveDeprecatedMomentKeys(root, source);
+  MoveDeprecatedGain(root, ctx);
 
   Scenario s;
   s.source = source;

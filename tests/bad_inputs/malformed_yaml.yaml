@@ -1,4 +1,4 @@
 # Bad input: malformed YAML (an unclosed flow map).
 camera: {width: 320, height: 240
 servo:
-  gain: 0.5
+  moments: {gain: 0.5}

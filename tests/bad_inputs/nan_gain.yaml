@@ -1,3 +1,4 @@
 # Bad input: a NaN gain.
 servo:
-  gain: .nan
+  moments:
+    gain: .nan

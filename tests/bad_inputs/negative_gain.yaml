@@ -1,3 +1,4 @@
 # Bad input: a negative gain (lambda must be positive).
 servo:
-  gain: -0.5
+  moments:
+    gain: -0.5

@@ -1,3 +1,4 @@
-# Bad input: an unknown key (a typo of servo.gain).
+# Bad input: an unknown key (a typo of servo.moments.gain).
 servo:
-  gian: 0.5
+  moments:
+    gian: 0.5

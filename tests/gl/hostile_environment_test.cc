@@ -90,7 +90,7 @@ TEST(HostileEnvironment, FiftyMegabyteScenarioIsReadToItsLastLine) {
       out << comment;
       ++lines;
     }
-    out << "servo: {gain: -5}\n";
+    out << "servo: {moments: {gain: -5}}\n";
     ++lines;
   }
   ASSERT_GE(fs::file_size(yaml), 50u << 20);
@@ -99,7 +99,7 @@ TEST(HostileEnvironment, FiftyMegabyteScenarioIsReadToItsLastLine) {
   EXPECT_EQ(rc, 2) << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   EXPECT_NE(err.find("huge.yaml"), std::string::npos) << err;
-  EXPECT_NE(err.find("servo.gain"), std::string::npos) << err;
+  EXPECT_NE(err.find("servo.moments.gain"), std::string::npos) << err;
   EXPECT_NE(err.find("line " + std::to_string(lines)), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(dir + "/out/summary.json"));
 }

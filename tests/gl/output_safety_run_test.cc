@@ -37,7 +37,7 @@ std::vector<std::string> EndlessRun(const std::string& dir) {
           "--set",
           "camera.height=120",
           "--set",
-          "servo.gain=0.001",
+          "servo.moments.gain=0.001",
           "--set",
           "servo.max_iterations=100000000",
           "--set",

@@ -126,12 +126,16 @@ INSTANTIATE_TEST_SUITE_P(
                       PaperCase{"scenarios/paper_b1_4dof.yaml", 1200, 1.0, 0.1, true, 0.02},
                       PaperCase{"scenarios/paper_b2_6dof.yaml", 600, 1.0, 0.1, false, 2.0}));
 
+// The far run at the paper's 640x480 and the law's own gain (30): the gantry meets a joint limit
+// after 121 frames, 884 mm off, as docs/paper_experiments/results.csv records (at 320x240 the same
+// start settles).
 TEST(BaselinesTest, LuminanceConvergesOnViSPsExampleAndFailsFromThePapersDisplacement) {
   const RunResult ok = RunScenario("scenarios/visp_photometric_example.yaml", {}, "lum_ok");
   EXPECT_EQ(ok.status, RunStatus::kConverged) << ok.summary["message"];
   EXPECT_LT(FinalMm(ok), 0.5);
-  const RunResult far = RunScenario("scenarios/paper_sim_6dof.yaml",
-                            {"servo.law=luminance", "servo.max_iterations=300"}, "lum_far");
+  const RunResult far =
+      RunScenario("scenarios/paper_sim_6dof.yaml",
+                  {"servo.law=luminance", "servo.max_iterations=300"}, "lum_far", false);
   EXPECT_NE(far.status, RunStatus::kConverged);
   EXPECT_GT(FinalMm(far), 50.0);
 }

@@ -19,7 +19,7 @@ class Law(pmvs.ServoLaw):
 
 
 CALLS = [
-    (lambda: pmvs.run(None, set="servo.gain=1"), TypeError,
+    (lambda: pmvs.run(None, set="servo.moments.gain=1"), TypeError,
      r'set: must be a list of "key\.path=value" strings, got str'),
     (lambda: pmvs.run(None, set=[1]), TypeError,
      r'set: must be a list of "key\.path=value" strings, got an item of type int'),
@@ -79,8 +79,8 @@ def test_session_arguments():
 
 def test_a_dict_scenario_error_names_the_key_path_only():
     with pytest.raises(ValueError) as e:
-        pmvs.Session({"servo": {"gain": -1}})
-    assert str(e.value) == "<dict>: servo.gain: must be a positive finite number, got -1"
+        pmvs.Session({"servo": {"moments": {"gain": -1}}})
+    assert str(e.value) == "<dict>: servo.moments.gain: must be a positive finite number, got -1"
 
 
 def test_scenario_paths_resolve_in_the_share_folder(tmp_path, monkeypatch):

@@ -29,7 +29,7 @@ def test_zero_image_names_the_argument(pmvs):
     ("tests/bad_inputs/unknown_key.yaml", []),
     ("tests/bad_inputs/wrong_type.yaml", []),
     ("tests/bad_inputs/negative_gain.yaml", []),
-    ("scenarios/paper_sim_6dof.yaml", ["servo.gain=-1"]),
+    ("scenarios/paper_sim_6dof.yaml", ["servo.moments.gain=-1"]),
     ("scenarios/paper_sim_6dof.yaml", ["servo.nope=1"]),
     ("scenarios/paper_sim_6dof.yaml", ["servo.law=no_such_law"]),
     ("tests/bad_inputs/missing_texture.yaml", []),
@@ -50,8 +50,9 @@ def test_bad_scenarios_as_the_cli(pmvs, tmp_path, case):
 
 
 def test_a_dict_scenario_is_checked_like_a_file(pmvs, tmp_path):
-    with pytest.raises(ValueError, match=r"^<dict>: servo\.gain: must be a positive finite number, got -1$"):
-        pmvs.run({"servo": {"gain": -1}}, out=tmp_path)
+    with pytest.raises(ValueError,
+                       match=r"^<dict>: servo\.moments\.gain: must be a positive finite number, got -1$"):
+        pmvs.run({"servo": {"moments": {"gain": -1}}}, out=tmp_path)
     with pytest.raises(ValueError, match=r"^<dict>: camera\.bogus: unknown key"):
         pmvs.render({"camera": {"bogus": 1}})
     with pytest.raises(ValueError, match="scenario: must be a path, a dict or None, got int"):

@@ -159,7 +159,7 @@ def test_render_and_arguments():
     for kwargs, kind, message in [
         ({"stop_rules": "rl"}, ValueError, "stop_rules: must be one of default, terminal, got 'rl'"),
         ({"image_dtype": "int8"}, ValueError, "image_dtype: must be uint8 or float32, got 'int8'"),
-        ({"set": "servo.gain=1"}, TypeError, 'set: must be a list of "key.path=value" strings, got str'),
+        ({"set": "servo.moments.gain=1"}, TypeError, 'set: must be a list of "key.path=value" strings, got str'),
     ]:
         with pytest.raises(kind) as e:
             pmvs.gym.ServoEnv(None, **kwargs)

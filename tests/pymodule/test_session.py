@@ -25,8 +25,7 @@ def follow_the_law(out, sets):
                 return s.summary, info, steps
 
 
-@pytest.mark.parametrize("extra", [[], ["servo.law=luminance", "servo.luminance.gain=30"],
-                                   ["robot.model=raycast"]])
+@pytest.mark.parametrize("extra", [[], ["servo.law=luminance"], ["robot.model=raycast"]])
 def test_session_with_the_laws_twist_is_pmvs_run_cell_for_cell(tmp_path, extra):
     sets = SMALL + extra
     summary, info, steps = follow_the_law(tmp_path / "session", sets)
@@ -49,7 +48,8 @@ def test_observation_and_info(tmp_path):
         assert isinstance(obs["k"], pmvs.Intrinsics)
         assert obs["s"].shape == (6,) and obs["error"].shape == (6,)
         assert obs["L"].shape == (6, 6)
-        # The law's twist is -lambda pinv(L) e with the observed L and error (servo.gain 0.5).
+        # The law's twist is -lambda pinv(L) e with the observed L and error (servo.moments.gain
+        # 0.5).
         v = -0.5 * np.linalg.pinv(obs["L"]) @ obs["error"]
         assert np.allclose(v, info["command"], rtol=1e-6, atol=1e-9)
         assert info["pose_error"]["translation_norm_mm"] > 1

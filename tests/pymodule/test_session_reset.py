@@ -80,10 +80,12 @@ def test_the_desired_view_is_taught_again_when_it_changes():
     sets = SMALL + ["robot.model=raycast"]
     with pmvs.Session(None, set=sets) as s:
         episode(s)
-        log, _ = episode(s, options={"set": ["desired.depth_m=0.7", "servo.gain=0.7"],
+        log, _ = episode(s, options={"set": ["desired.depth_m=0.7",
+                                             "servo.moments.gain=0.7"],
                                      "initial": B})
         log_back, _ = episode(s, options={"initial": B})
-    with pmvs.Session(None, set=sets + pose_sets(B) + ["desired.depth_m=0.7", "servo.gain=0.7"]) as f:
+    with pmvs.Session(None, set=sets + pose_sets(B) + ["desired.depth_m=0.7",
+                                                      "servo.moments.gain=0.7"]) as f:
         fresh, _ = episode(f)
     with pmvs.Session(None, set=sets + pose_sets(B)) as f:
         fresh_back, _ = episode(f)
@@ -124,9 +126,10 @@ def test_reset_options_are_checked():
              r"options\['initial'\]\['rotation_deg'\]: must be 3 finite numbers"),
             ({"set": ["camera.width=320"]}, ValueError,
              r"options\['set'\]: camera\.width=320: camera\.width would change the world .*"),
-            ({"set": "servo.gain=1"}, TypeError, r"options\['set'\]: must be a list .*"),
+            ({"set": "servo.moments.gain=1"}, TypeError, r"options\['set'\]: must be a list .*"),
             ([("initial", B)], TypeError, r"options: must be a dict \(keys initial, set\) or None, got list"),
-            ({"set": ["servo.gain=-1"]}, ValueError, r"--set servo\.gain=-1: servo\.gain: must be .*"),
+            ({"set": ["servo.moments.gain=-1"]}, ValueError,
+             r"--set servo\.moments\.gain=-1: servo\.moments\.gain: must be .*"),
         ]
         for options, kind, message in cases:
             with pytest.raises(kind) as e:

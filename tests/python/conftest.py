@@ -54,10 +54,10 @@ def run_dir(tmp_path):
         "status": "converged", "message": "", "iterations": N, "sim_time_s": N / 30.0,
         "final_pose_error": {"translation_mm": [0.01, -0.02, 0.0], "rotation_deg": [0, 0, 0.001],
                              "translation_norm_mm": 0.0224, "rotation_norm_deg": 0.001},
-        "final_feature_error_norm": 1e-6, "feature_names": FEATURES,
+        "final_feature_error_norm": 1e-6, "feature_names": FEATURES, "interaction": "desired",
         "timing": {"render_ms": 4.0, "iteration_ms": 5.0},
         "scenario": {"name": "synthetic<&>", "description": "a test run",
-                     "servo": {"law": "moments", "interaction": "desired", "gain": 1},
+                     "servo": {"law": "moments", "moments": {"gain": 1}},
                      "camera": {"width": 32, "height": 24}},
         "versions": {"pmvs": "0.1.0", "mujoco": "2.2.2"},
     }

@@ -12,6 +12,7 @@ def test_summary_rows_carry_the_summary(run_dir):
     assert rows["iterations"] == 40
     assert rows["final translation error norm (mm)"] == 0.0224
     assert rows["law / interaction"] == "moments / desired"
+    assert rows["gain"] == 1
     assert rows["timing: render_ms (median)"] == 4.0
 
 

@@ -142,9 +142,10 @@ void ExpectOneErrorLine(int rc, const std::string& err, const std::string& what)
 TEST(BadInputCatalogue, ControlCharactersInAMessageAreEscaped) {
   const std::string scratch = test::ScratchDir("bad_newline");
   const std::string e = scratch + "/e.txt";
-  int rc = test::RunPmvs({"run", "--out", scratch + "/out", "--quiet", "--set", "servo.gain=fa\nst"},
-                         {}, scratch + "/o.txt", e);
-  ExpectOneErrorLine(rc, test::Slurp(e), "servo.gain");
+  int rc = test::RunPmvs(
+      {"run", "--out", scratch + "/out", "--quiet", "--set", "servo.moments.gain=fa\nst"}, {},
+      scratch + "/o.txt", e);
+  ExpectOneErrorLine(rc, test::Slurp(e), "servo.moments.gain");
   rc = test::RunPmvs({"run", "--out", scratch + "/out", "--quiet", "--set", "servo.ga\tin=1"}, {},
                      scratch + "/o.txt", e);
   ExpectOneErrorLine(rc, test::Slurp(e), "servo.ga\\tin");

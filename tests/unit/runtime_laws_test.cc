@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "control/moment_feature_law.h"
 #include "control/servo_law.h"
 #include "core/error.h"
 #include "scenario/scenario.h"
@@ -29,7 +30,7 @@ class ConstantLaw : public ServoLaw {
 };
 
 std::unique_ptr<ServoLaw> MakeConstant(const ServoConfig& c) {
-  return std::make_unique<ConstantLaw>(c.gain);
+  return std::make_unique<ConstantLaw>(c.law_params.Get<MomentParams>().gain);
 }
 
 bool Has(const std::vector<std::string>& names, const std::string& n) {
@@ -44,7 +45,7 @@ TEST(RuntimeLaws, ARegisteredLawParsesRunsAndGoesAway) {
   const std::vector<std::string> names = ServoLawNames();
   EXPECT_TRUE(Has(names, "constant_test"));
   EXPECT_EQ(names.front(), ServoLawRegistry().front().name);  // built-in first
-  const Scenario s = LoadDefaultScenario({"servo.law=constant_test", "servo.gain=0.25"});
+  const Scenario s = LoadDefaultScenario({"servo.law=constant_test", "servo.moments.gain=0.25"});
   std::unique_ptr<ServoLaw> law = MakeServoLaw(s.servo);
   ASSERT_TRUE(law);
   EXPECT_EQ(law->Step(ServoFrame{}).v(0), 0.25);

@@ -65,11 +65,11 @@ TEST(ScenarioParseTest, PaperFilesLoad) {
   Scenario b1 = LoadScenario(test::SourcePath("scenarios/paper_b1_4dof.yaml"));
   EXPECT_EQ(b1.servo.dof, (std::vector<std::string>{"vx", "vy", "vz", "wz"}));
   EXPECT_EQ(b1.servo.features, (std::vector<std::string>{"xn", "yn", "an", "alpha"}));
-  EXPECT_DOUBLE_EQ(b1.servo.gain, 0.2);
+  EXPECT_DOUBLE_EQ(b1.servo.law_params.Get<MomentParams>().gain, 0.2);
   EXPECT_TRUE(b1.initial.translation_m.isApprox(Eigen::Vector3d(-0.10, 0.08, -0.25)));
   EXPECT_TRUE(b1.initial.rotation_deg.isApprox(Eigen::Vector3d(0, 0, 35)));
   Scenario b2 = LoadScenario(test::SourcePath("scenarios/paper_b2_6dof.yaml"));
-  EXPECT_DOUBLE_EQ(b2.servo.gain, 0.7);
+  EXPECT_DOUBLE_EQ(b2.servo.law_params.Get<MomentParams>().gain, 0.7);
   EXPECT_TRUE(b2.initial.translation_m.isApprox(Eigen::Vector3d(0.1023, 0.4276, 0.10)));
   EXPECT_TRUE(b2.initial.rotation_deg.isApprox(Eigen::Vector3d(25, 15, 12)));
 }
@@ -77,16 +77,17 @@ TEST(ScenarioParseTest, PaperFilesLoad) {
 TEST(ScenarioParseTest, EmptyTextGivesDefaults) {
   Scenario s = ParseScenario("", "my_run.yaml");
   EXPECT_EQ(s.name, "my_run");
-  EXPECT_DOUBLE_EQ(s.servo.gain, 0.5);
-  EXPECT_EQ(s.servo.interaction, Interaction::kDesired);
+  EXPECT_DOUBLE_EQ(s.servo.law_params.Get<MomentParams>().gain, 0.5);
+  EXPECT_FALSE(s.servo.interaction.has_value());  // each law's own
   EXPECT_EQ(s.camera.height, 480);
   EXPECT_DOUBLE_EQ(s.robot.joint_velocity_limit[3], 1.0);
   EXPECT_TRUE(s.perturbations.lighting.empty());
 }
 
 TEST(ScenarioParseTest, NegativeGainMessage) {
-  EXPECT_EQ(ErrorOf("servo:\n  gain: -1\n"),
-            "scenarios/x.yaml: servo.gain: must be a positive finite number, got -1 (line 2)");
+  EXPECT_EQ(ErrorOf("servo:\n  moments:\n    gain: -1\n"),
+            "scenarios/x.yaml: servo.moments.gain: must be a positive finite number, got -1 "
+            "(line 3)");
 }
 
 TEST(ScenarioParseTest, ErrorsNameTheKeyPath) {
@@ -99,11 +100,11 @@ TEST(ScenarioParseTest, ErrorsNameTheKeyPath) {
   EXPECT_CONTAINS(ErrorOf("camera:\n  height: 2.5\n"), "camera.height:");
   EXPECT_CONTAINS(ErrorOf("camera:\n  fovy_deg: 180\n"), "camera.fovy_deg:");
   EXPECT_CONTAINS(ErrorOf("camera:\n  msaa: 32\n"), "camera.msaa: must be an integer in [0, 16]");
-  EXPECT_CONTAINS(ErrorOf("servo:\n  gain: .nan\n"),
-                  "servo.gain: must be a positive finite number, got .nan");
-  EXPECT_CONTAINS(ErrorOf("servo:\n  gain: .inf\n"), "servo.gain:");
-  EXPECT_CONTAINS(ErrorOf("servo:\n  gain: \"0.5\"\n"), "servo.gain:");
-  EXPECT_CONTAINS(ErrorOf("servo:\n  gain: [1]\n"), "got a sequence");
+  EXPECT_CONTAINS(ErrorOf("servo:\n  moments: {gain: .nan}\n"),
+                  "servo.moments.gain: must be a positive finite number, got .nan");
+  EXPECT_CONTAINS(ErrorOf("servo:\n  moments: {gain: .inf}\n"), "servo.moments.gain:");
+  EXPECT_CONTAINS(ErrorOf("servo:\n  weighted: {gain: \"0.5\"}\n"), "servo.weighted.gain:");
+  EXPECT_CONTAINS(ErrorOf("servo:\n  luminance: {gain: [1]}\n"), "got a sequence");
   EXPECT_CONTAINS(ErrorOf("servo: 3\n"), "servo: must be a map");
   EXPECT_CONTAINS(ErrorOf("servo:\n  features: [xn, zz]\n"), "servo.features[1]: must be one of");
   EXPECT_CONTAINS(ErrorOf("servo:\n  features: [xn, xn]\n"), "servo.features[1]: repeats");
@@ -120,7 +121,8 @@ TEST(ScenarioParseTest, ErrorsNameTheKeyPath) {
                   "robot.joint_velocity_limit:");
   EXPECT_CONTAINS(ErrorOf("physics:\n  timestep: 0.1\n"), "physics.timestep: must not exceed");
   EXPECT_CONTAINS(ErrorOf("name: \"a/b\"\n"), "name:");
-  EXPECT_CONTAINS(ErrorOf("servo:\n  gain: 1\n  gain: 2\n"), "servo.gain: repeated key");
+  EXPECT_CONTAINS(ErrorOf("servo:\n  moments:\n    gain: 1\n    gain: 2\n"),
+                  "servo.moments.gain: repeated key");
   EXPECT_CONTAINS(ErrorOf("output:\n  frame_every: -1\n"), "output.frame_every:");
 }
 
@@ -141,7 +143,7 @@ TEST(ScenarioParseTest, RelativePathsResolveBesideTheScenario) {
 }
 
 TEST(ScenarioParseTest, MalformedYamlGivesLineAndColumn) {
-  std::string msg = ErrorOf("servo:\n  gain: [1, 2\n");
+  std::string msg = ErrorOf("servo:\n  moments:\n    gain: [1, 2\n");
   EXPECT_CONTAINS(msg, "scenarios/x.yaml:");
   EXPECT_CONTAINS(msg, "malformed YAML");
   msg = ErrorOf("a: b: c\n");
@@ -151,10 +153,11 @@ TEST(ScenarioParseTest, MalformedYamlGivesLineAndColumn) {
 
 TEST(ScenarioParseTest, SetOverrides) {
   Scenario s = ParseScenario(
-      "servo:\n  gain: 0.3\n", "x.yaml",
-      {"servo.gain=0.9", "initial.translation_m=[0,0,0.2]", "perturbations.sensor.noise_sigma=2",
-       "camera.gl=egl", "servo.dof=[vx, vy]", "servo.adaptive_gain={enabled: true}"});
-  EXPECT_DOUBLE_EQ(s.servo.gain, 0.9);
+      "servo:\n  moments: {gain: 0.3}\n", "x.yaml",
+      {"servo.moments.gain=0.9", "initial.translation_m=[0,0,0.2]",
+       "perturbations.sensor.noise_sigma=2", "camera.gl=egl", "servo.dof=[vx, vy]",
+       "servo.adaptive_gain={enabled: true}"});
+  EXPECT_DOUBLE_EQ(s.servo.law_params.Get<MomentParams>().gain, 0.9);
   EXPECT_TRUE(s.initial.translation_m.isApprox(Eigen::Vector3d(0, 0, 0.2)));
   EXPECT_DOUBLE_EQ(s.perturbations.sensor.noise_sigma, 2);
   EXPECT_EQ(s.camera.gl, "egl");
@@ -171,13 +174,15 @@ TEST(ScenarioParseTest, SetOverrides) {
 TEST(ScenarioParseTest, BadSetsAreErrors) {
   EXPECT_CONTAINS(ErrorOf("", {"servo.gainn=0.5"}),
                   "--set servo.gainn=0.5: servo.gainn: unknown key");
-  EXPECT_CONTAINS(ErrorOf("", {"servo.gain=-2"}),
-                  "--set servo.gain=-2: servo.gain: must be a positive finite number, got -2");
-  EXPECT_CONTAINS(ErrorOf("", {"servo.gain"}), "--set servo.gain: expected key.path=value");
-  EXPECT_CONTAINS(ErrorOf("", {"servo.gain="}), "--set servo.gain=: needs a value");
-  EXPECT_CONTAINS(ErrorOf("", {"servo..gain=1"}), "empty component");
-  EXPECT_CONTAINS(ErrorOf("servo:\n  gain: 1\n", {"servo.gain.x=1"}),
-                  "servo.gain is a single value");
+  EXPECT_CONTAINS(ErrorOf("", {"servo.moments.gain=-2"}),
+                  "--set servo.moments.gain=-2: servo.moments.gain: must be a positive finite "
+                  "number, got -2");
+  EXPECT_CONTAINS(ErrorOf("", {"servo.moments.gain"}),
+                  "--set servo.moments.gain: expected key.path=value");
+  EXPECT_CONTAINS(ErrorOf("", {"servo.moments.gain="}), "--set servo.moments.gain=: needs a value");
+  EXPECT_CONTAINS(ErrorOf("", {"servo..moments.gain=1"}), "empty component");
+  EXPECT_CONTAINS(ErrorOf("servo:\n  moments: {gain: 1}\n", {"servo.moments.gain.x=1"}),
+                  "servo.moments.gain is a single value");
   EXPECT_CONTAINS(ErrorOf("", {"initial.translation_m=[0,0"}), "not valid YAML");
   EXPECT_CONTAINS(ErrorOf("", {"perturbations.lighting.0.start_s=1"}), "perturbations.lighting");
 }
@@ -281,11 +286,45 @@ TEST(ScenarioParseTest, DeprecatedMomentKeysReadIntoTheMomentsBlock) {
   EXPECT_FALSE(d.intensity_compensation);
 }
 
+// servo.gain, the moment laws' gain before each law had its own, still reads for this release as
+// servo.moments.gain and servo.weighted.gain, with a warning; the luminance law keeps its own 30.
+// Beside either new key it is an error naming both (scenarios/README.md, "servo").
+TEST(ScenarioParseTest, DeprecatedGainReadsAsTheMomentLawsGains) {
+  testing::internal::CaptureStderr();
+  const Scenario old_key = ParseScenario("servo: {gain: 0.3}\n", "old.yaml");
+  const Scenario old_set = ParseScenario("", "old.yaml", {"servo.gain=0.3"});
+  const std::string warnings = testing::internal::GetCapturedStderr();
+  const Scenario new_keys =
+      ParseScenario("servo: {moments: {gain: 0.3}, weighted: {gain: 0.3}}\n", "old.yaml");
+  EXPECT_EQ(ToJson(old_key), ToJson(new_keys));
+  EXPECT_EQ(ToJson(old_set), ToJson(new_keys));
+  EXPECT_DOUBLE_EQ(old_key.servo.law_params.Get<MomentParams>().gain, 0.3);
+  EXPECT_EQ(ToJson(old_key)["servo"]["weighted"]["gain"], 0.3);
+  EXPECT_EQ(ToJson(old_key)["servo"]["luminance"]["gain"], 30);
+  EXPECT_FALSE(ToJson(old_key)["servo"].contains("gain"));
+  EXPECT_NE(warnings.find("old.yaml: servo.gain is deprecated, read as servo.moments.gain and "
+                          "servo.weighted.gain"),
+            std::string::npos)
+      << warnings;
+  // Beside a new key: an error naming both, from the file or from a --set.
+  EXPECT_CONTAINS(ErrorOf("servo:\n  gain: 0.3\n  moments: {gain: 0.4}\n"),
+                  "scenarios/x.yaml: servo.gain: given with servo.moments.gain; servo.gain is "
+                  "deprecated");
+  EXPECT_CONTAINS(ErrorOf("servo:\n  weighted: {gain: 0.4}\n", {"servo.gain=0.3"}),
+                  "servo.gain: given with servo.weighted.gain");
+  // Its value is checked under its own name.
+  EXPECT_EQ(ErrorOf("servo:\n  gain: -1\n"),
+            "scenarios/x.yaml: servo.gain: must be a positive finite number, got -1 (line 2)");
+  EXPECT_CONTAINS(ErrorOf("", {"servo.gain=-2"}),
+                  "--set servo.gain=-2: servo.gain: must be a positive finite number, got -2");
+}
+
 // Texts a new user may meet: a UTF-8 byte order mark reads as the same scenario; 10^5 levels of
 // nested sequences are one InputError, not a crash.
 TEST(ScenarioParseTest, ByteOrderMarkAndDeepNesting) {
-  const Scenario bom = ParseScenario("\xEF\xBB\xBFservo:\n  gain: 0.7\n", "scenarios/x.yaml", {});
-  EXPECT_DOUBLE_EQ(bom.servo.gain, 0.7);
+  const Scenario bom =
+      ParseScenario("\xEF\xBB\xBFservo:\n  moments: {gain: 0.7}\n", "scenarios/x.yaml", {});
+  EXPECT_DOUBLE_EQ(bom.servo.law_params.Get<MomentParams>().gain, 0.7);
   const std::string deep = std::string(100000, '[') + std::string(100000, ']') + "\n";
   EXPECT_FALSE(ErrorOf(deep).empty());
 }

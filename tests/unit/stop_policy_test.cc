@@ -15,8 +15,8 @@ namespace {
 constexpr double kPeriod = 1.0 / 30;
 
 struct Feeder {
-  explicit Feeder(ServoConfig c = {})
-      : config(c), policy(config, MakeStopWindows(config.stop, config.gain, kPeriod)) {}
+  explicit Feeder(ServoConfig c = {}, double gain = 0.5)
+      : config(c), policy(config, MakeStopWindows(config.stop, gain, kPeriod)) {}
   // One frame with error e, camera twist v (held, so the camera moves by exp(v dt)).
   std::optional<StopVerdict> Frame(double e, const Vector6d& v = Vector6d::Zero(),
                                    bool joint_limit = false, double plane = 1.0) {
@@ -302,9 +302,8 @@ TEST(StopPolicy, APlateauOfAFewTimeConstantsStopsNoGain) {
   for (double gain : {0.5, 0.1}) {
     for (bool fixed_frames : {false, true}) {
       ServoConfig c;
-      c.gain = gain;
       if (fixed_frames) c.stop.no_progress_frames = 300;
-      Feeder f(c);
+      Feeder f(c, gain);
       std::optional<StopVerdict> v;
       const double tau_frames = 30 / gain;
       for (int i = 0; i < 40 * tau_frames && !v; ++i) {

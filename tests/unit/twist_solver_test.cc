@@ -1,7 +1,9 @@
 // The control law's pieces without images (src/control/twist_solver.h, moment_feature_law.h):
-// ViSP's adaptive gain against its closed form, the DOF mask, v = -lambda pinv(L_sel) e against
-// a pseudo-inverse computed independently, and the intensity-compensation percentile.
+// ViSP's adaptive gain against its closed form, each law's time-constant gain, the DOF mask,
+// v = -lambda pinv(L_sel) e against a pseudo-inverse computed independently, and the
+// intensity-compensation percentile.
 #include <cmath>
+#include <memory>
 
 #include <Eigen/QR>
 #include <gtest/gtest.h>
@@ -9,24 +11,43 @@
 #include "control/moment_feature_law.h"
 #include "control/twist_solver.h"
 #include "core/error.h"
+#include "scenario/scenario.h"
 
 namespace pmvs {
 namespace {
 
 TEST(ServoGain, ConstantOrViSPsAdaptiveGain) {
-  ServoConfig c;
-  c.gain = 0.7;
-  EXPECT_EQ(ServoGain(c, 0.0), 0.7);
-  EXPECT_EQ(ServoGain(c, 5.0), 0.7);
-  c.adaptive_gain.enabled = true;
-  const AdaptiveGainConfig& g = c.adaptive_gain;
-  EXPECT_DOUBLE_EQ(ServoGain(c, 0.0), g.at_zero);
-  EXPECT_NEAR(ServoGain(c, 1e6), g.at_infinity, 1e-12);
+  AdaptiveGainConfig g;
+  EXPECT_EQ(ServoGain(g, 0.7, 0.0), 0.7);
+  EXPECT_EQ(ServoGain(g, 0.7, 5.0), 0.7);
+  g.enabled = true;
+  EXPECT_DOUBLE_EQ(ServoGain(g, 0.7, 0.0), g.at_zero);
+  EXPECT_NEAR(ServoGain(g, 0.7, 1e6), g.at_infinity, 1e-12);
   // lambda'(0) = -slope_at_zero, by a central difference.
   const double h = 1e-6;
-  EXPECT_NEAR((ServoGain(c, h) - ServoGain(c, -h)) / (2 * h), -g.slope_at_zero, 1e-5);
+  EXPECT_NEAR((ServoGain(g, 0.7, h) - ServoGain(g, 0.7, -h)) / (2 * h), -g.slope_at_zero, 1e-5);
   // Monotone between the two.
-  EXPECT_GT(ServoGain(c, 0.1), ServoGain(c, 1.0));
+  EXPECT_GT(ServoGain(g, 0.7, 0.1), ServoGain(g, 0.7, 1.0));
+}
+
+// The stop windows' time constant (docs/stop_rules.md, "Windows in time constants"): each moment
+// law's own gain (the hybrid law's moment phase: servo.moments.gain); the dense laws, whose gains
+// scale a Gauss-Newton step, count servo.moments.gain's; with the adaptive gain, at_infinity.
+TEST(LawGain, EachLawsTimeConstant) {
+  const Scenario s =
+      LoadDefaultScenario({"servo.moments.gain=0.4", "servo.weighted.gain=0.8",
+                           "servo.luminance.gain=20", "servo.pgm.gain=25", "servo.dom.gain=0.3"});
+  for (bool adaptive : {false, true}) {
+    for (const ServoLawInfo& info : ServoLawRegistry()) {
+      ServoConfig c = s.servo;
+      c.law = info.name;
+      c.adaptive_gain.enabled = adaptive;
+      const std::unique_ptr<ServoLaw> law = MakeServoLaw(c);
+      double want = info.name == "weighted_moments" ? 0.8 : 0.4;
+      if (adaptive) want = c.adaptive_gain.at_infinity;
+      EXPECT_EQ(LawGain(*law, c), want) << info.name << (adaptive ? " adaptive" : "");
+    }
+  }
 }
 
 TEST(DofMask, NamesSelectColumnsAndUnknownNamesFail) {
