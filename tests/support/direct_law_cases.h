@@ -1,6 +1,6 @@
-// The direct laws at their reference tunings (docs/direct_laws.md), as `--set` lines on the default
-// scenario: the cases that tests/unit/direct_laws_raycast_test.cc (ray-cast loop) and
-// tests/gl/direct_laws_run_test.cc (MuJoCo) run from the paper's 6-DOF pose.
+// The direct laws at their reference tunings, which are their defaults (docs/direct_laws.md), as
+// `--set` lines on the default scenario: the cases that tests/unit/direct_laws_raycast_test.cc
+// (ray-cast loop) and tests/gl/direct_laws_run_test.cc (MuJoCo) run from the paper's 6-DOF pose.
 #pragma once
 #include <string>
 #include <vector>
@@ -16,23 +16,13 @@ struct DirectLawCase {
   bool arrives_at_640 = true;
 };
 
-// A law's reference tuning as --set lines (scripts/reference-tuning prints the same): luminance
-// and the hybrid law's luminance phase at ViSP's lambda = 30, dom with the mean interaction
-// matrix, the others at their defaults.
-inline std::vector<std::string> ReferenceTuning(const std::string& law) {
-  if (law == "luminance" || law == "hybrid") return {"servo.luminance.gain=30"};
-  if (law == "dom") return {"servo.interaction=mean"};
-  return {};
-}
-
 inline const std::vector<DirectLawCase>& DirectLawReferenceCases() {
   static const std::vector<DirectLawCase> cases = {
       {"pgm_extended", {"servo.law=pgm"}},
       {"pgm_fixed", {"servo.law=pgm", "servo.pgm.spread=fixed"}},
-      {"dom_hahn", {"servo.law=dom", "servo.interaction=mean"}},
-      {"dom_krawtchouk", {"servo.law=dom", "servo.interaction=mean", "servo.dom.family=krawtchouk"},
-       false},
-      {"dom_tchebichef", {"servo.law=dom", "servo.interaction=mean", "servo.dom.family=tchebichef"}},
+      {"dom_hahn", {"servo.law=dom"}},
+      {"dom_krawtchouk", {"servo.law=dom", "servo.dom.family=krawtchouk"}, false},
+      {"dom_tchebichef", {"servo.law=dom", "servo.dom.family=tchebichef"}},
   };
   return cases;
 }

@@ -1,9 +1,10 @@
 // Every registered law with each servo.depth (docs/domain.md, "Depth") from the paper's 6-DOF
 // pose through the real servo loop on the ray-cast plant, at 320 x 240, each law at its reference
-// tuning: every mode arrives as servo.depth: plane does, its final error within 10 % of plane's
-// (or 0.05 um, below which the stop rule, not the depth, sets it). Each image's interaction
-// matrix takes its own image's depth, so a mode that measures the depth of an image whose L the
-// law does not use gives plane's run exactly.
+// tuning, its defaults (summary.json's interaction: dom's mean, the others' desired): every mode
+// arrives as servo.depth: plane does, its final error within 10 % of plane's (or 0.05 um, below
+// which the stop rule, not the depth, sets it). Each image's interaction matrix takes its own
+// image's depth, so a mode that measures the depth of an image whose L the law does not use gives
+// plane's run exactly.
 #include <cstdio>
 #include <map>
 #include <string>
@@ -12,7 +13,6 @@
 #include <nlohmann/json.hpp>
 
 #include "control/servo_law.h"
-#include "direct_law_cases.h"
 #include "run_support.h"
 #include "test_support.h"
 
@@ -35,7 +35,6 @@ test::RunOutcome RunWithDepth(const std::string& law, const std::string& depth) 
   std::vector<std::string> sets = {"robot.model=raycast", "camera.width=320", "camera.height=240",
                                    "output.frame_every=0", "servo.law=" + law,
                                    "servo.depth=" + depth};
-  for (const std::string& s : test::ReferenceTuning(law)) sets.push_back(s);
   return test::RunQuiet(LoadDefaultScenario(sets), law + "_" + depth);
 }
 
@@ -52,6 +51,7 @@ TEST_P(DepthModesRaycast, ArrivesAsThePlaneDoes) {
               c.law.c_str(), c.depth.c_str(), o.status.c_str(), o.iterations, o.t_mm.norm(),
               p.status.c_str(), p.iterations, p.t_mm.norm());
   EXPECT_EQ(s["depth"], c.depth);
+  EXPECT_EQ(s["interaction"], c.law == "dom" ? "mean" : "desired");
   EXPECT_EQ(o.status, p.status);
   EXPECT_TRUE(s["success"].get<bool>()) << s["message"];
   EXPECT_LE(o.t_mm.norm(), std::max(1.1 * p.t_mm.norm(), p.t_mm.norm() + 5e-5));
