@@ -108,7 +108,7 @@ if(PMVS_SANITIZE)
 endif()
 
 # Testbed and loop: rendering, robot, control laws, scenarios, io.
-pmvs_sources(PMVS_SIM_SRC render robot control perturb schema scenario io loop campaign)
+pmvs_sources(PMVS_SIM_SRC render robot control perturb schema scenario io plant loop campaign)
 # The built-in default scenario is scenarios/paper_sim_6dof.yaml itself.
 set(_default_yaml ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/paper_sim_6dof.yaml)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_default_yaml})

@@ -8,7 +8,7 @@
 #include "loop/interrupt.h"
 #include "loop/frame_observer.h"
 #include "loop/servo_run.h"
-#include "loop/servo_plant.h"
+#include "plant/servo_plant.h"
 #include "py_args.h"
 #include "py_common.h"
 #include "robot/mujoco_handlers.h"

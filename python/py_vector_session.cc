@@ -16,7 +16,7 @@
 #include <thread>
 
 #include "campaign/pose_sampler.h"
-#include "loop/servo_plant.h"
+#include "plant/servo_plant.h"
 #include "loop/servo_session.h"
 #include "py_args.h"
 #include "py_common.h"

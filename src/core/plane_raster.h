@@ -1,5 +1,5 @@
 // The fast renderer of a textured plane through a pinhole camera: the ray-cast plant's camera
-// (loop/raycast_plant.h). It renders what core/plane_warp.h's WarpPlane renders (the same target
+// (plant/raycast_plant.h). It renders what core/plane_warp.h's WarpPlane renders (the same target
 // frame, texel centres and background), in single precision, with SIMD row loops
 // (core/plane_raster_kernels.h) and, where the plane is minified, mipmaps sampled trilinearly as
 // MuJoCo's renderer samples its textures. docs/robot_models.md, "The ray-cast renderer", has the

@@ -11,7 +11,7 @@
 
 #include "control/servo_law.h"
 #include "core/error.h"
-#include "loop/servo_plant.h"
+#include "plant/servo_plant.h"
 #include "loop/servo_run.h"
 #include "perturb/perturbation_engine.h"
 #include "robot/robot_model.h"

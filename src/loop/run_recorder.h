@@ -13,7 +13,7 @@
 #include "loop/frame_observer.h"
 #include "loop/run_log.h"
 #include "loop/servo_run.h"
-#include "loop/servo_plant.h"
+#include "plant/servo_plant.h"
 
 namespace pmvs {
 

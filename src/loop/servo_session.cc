@@ -20,7 +20,7 @@
 #include "loop/failure_cause.h"
 #include "loop/interrupt.h"
 #include "loop/run_recorder.h"
-#include "loop/servo_plant.h"
+#include "plant/servo_plant.h"
 #include "loop/stop_policy.h"
 #include "perturb/perturbation_engine.h"
 #include "scenario/scenario_poses.h"

@@ -44,7 +44,7 @@ class Perturbation {
 };
 
 // A world-side mechanism's guard: throws InputError naming perturbations.<key> when there is no
-// MuJoCo model to act on (the ray-cast plant, loop/raycast_plant.h).
+// MuJoCo model to act on (the ray-cast plant, plant/raycast_plant.h).
 void RequireModel(const mjModel* m, const char* key);
 
 // make(scenario, model) of a list line: the mechanism, or nullptr when it has nothing to do during

@@ -67,7 +67,7 @@ struct RobotModelInfo {
 
 const std::vector<RobotModelInfo>& RobotModelRegistry();
 // robot.model raycast: no MuJoCo robot, but the ray-cast plant of the servo loop
-// (loop/raycast_plant.h), a free camera in front of the textured plane alone, without GL.
+// (plant/raycast_plant.h), a free camera in front of the textured plane alone, without GL.
 constexpr const char* kRaycastModel = "raycast";
 // robot.model's allowed values: the registered names, in registry order, then raycast.
 std::vector<std::string> RobotModelNames();

@@ -34,7 +34,7 @@ const RobotModelInfo& FindRobotModel(const std::string& name) {
   }
   if (name == kRaycastModel) {
     throw InputError("robot.model: raycast has no MuJoCo world (it is the ray-cast plant, "
-                     "loop/raycast_plant.h)");
+                     "plant/raycast_plant.h)");
   }
   throw InputError("robot.model: unknown robot model '" + name + "' (registered: " + known + ", " +
                    kRaycastModel + ")");

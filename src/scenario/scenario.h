@@ -29,7 +29,7 @@ struct CameraConfig {
   double rate_hz = 30.0;   // frames (and control updates) per simulated second
   int msaa = 0;            // multisample count, 0 = off
   std::string gl;          // "osmesa", "egl", or "" = pick one that works
-  // The ray-cast plant's renderer (robot.model raycast, loop/raycast_plant.h): kSimd is
+  // The ray-cast plant's renderer (robot.model raycast, plant/raycast_plant.h): kSimd is
   // core/plane_raster.h (single precision, SIMD, mipmaps), kReference core/plane_warp.h's WarpPlane
   // (double precision, the math tests' image truth, no mipmaps; the law fingerprints run on it).
   enum class Raster { kSimd, kReference };

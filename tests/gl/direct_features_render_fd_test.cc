@@ -25,7 +25,7 @@
 #include "features/gaussian_mixture.h"
 #include "features/orthogonal_moments.h"
 #include "io/image_io.h"
-#include "loop/mujoco_plant.h"
+#include "plant/mujoco_plant.h"
 #include "scenario/scenario.h"
 #include "test_support.h"
 

@@ -1,4 +1,4 @@
-// Depth from every plant (loop/servo_plant.h, RenderGrayDepth; docs/architecture.md, "Depth"):
+// Depth from every plant (plant/servo_plant.h, RenderGrayDepth; docs/architecture.md, "Depth"):
 // at three poses, the depth that the MuJoCo plants read from the depth buffer and the one the
 // ray-cast plant computes equal the analytic depth of the target plane, Z = 1 / (A x + B y + C)
 // (eq. 11 with the plane of the true pose), at every pixel whose centre sees the target; and the
@@ -13,7 +13,7 @@
 
 #include "core/plane_warp.h"
 #include "io/png_codec.h"
-#include "loop/servo_plant.h"
+#include "plant/servo_plant.h"
 #include "loop/servo_run.h"
 #include "run_support.h"
 #include "scenario/scenario.h"

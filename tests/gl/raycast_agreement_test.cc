@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "loop/servo_plant.h"
+#include "plant/servo_plant.h"
 #include "scenario/scenario.h"
 #include "scenario/scenario_poses.h"
 

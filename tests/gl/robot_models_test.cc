@@ -9,8 +9,8 @@
 
 #include "core/error.h"
 #include "core/pose.h"
-#include "loop/mujoco_plant.h"
-#include "loop/servo_plant.h"
+#include "plant/mujoco_plant.h"
+#include "plant/servo_plant.h"
 #include "scenario/scenario.h"
 #include "scenario/scenario_poses.h"
 

@@ -13,7 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
-#include "loop/servo_plant.h"
+#include "plant/servo_plant.h"
 #include "robot/target_surface.h"
 #include "scenario/scenario.h"
 #include "scenario/scenario_poses.h"

@@ -109,12 +109,12 @@ def recipe_problems(root, exists=None):
             problems.append(f"docs/robot_models.md: no section on robot model {name}")
 
     arch = read(root, "docs/architecture.md")
-    for args, comment in entries(root, "src/loop/plant_list.inc", "PMVS_PLANT"):
+    for args, comment in entries(root, "src/plant/plant_list.inc", "PMVS_PLANT"):
         if args is None:
-            problems.append(f"src/loop/plant_list.inc: no file comment on {comment!r}")
+            problems.append(f"src/plant/plant_list.inc: no file comment on {comment!r}")
             continue
         name, factory = args[0], args[1]
-        need_text(f"src/loop/{comment}", f"{factory}(", f"plant {name}")
+        need_text(f"src/plant/{comment}", f"{factory}(", f"plant {name}")
         if f"| `{name}` |" not in arch:
             problems.append(f"docs/architecture.md: plant {name} not in the plant table")
 

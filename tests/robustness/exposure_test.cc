@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "loop/mujoco_plant.h"
+#include "plant/mujoco_plant.h"
 #include "perturb/perturbation_engine.h"
 #include "run_support.h"
 #include "scenario/scenario.h"

@@ -17,7 +17,7 @@
 
 #include "core/error.h"
 #include "loop/servo_run.h"
-#include "loop/mujoco_plant.h"
+#include "plant/mujoco_plant.h"
 #include "perturb/perturbation_engine.h"
 #include "scenario/scenario.h"
 #include "scenario/scenario_poses.h"

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "loop/frame_observer.h"
-#include "loop/servo_plant.h"
+#include "plant/servo_plant.h"
 #include "loop/servo_run.h"
 #include "scenario/scenario.h"
 #include "scenario/scenario_poses.h"

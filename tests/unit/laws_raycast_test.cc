@@ -1,5 +1,5 @@
 // Every registered servo law through the real servo loop (RunServo: teach, frames, stop policy,
-// recorder, summary) on the ray-cast plant (robot.model: raycast, loop/raycast_plant.h), so
+// recorder, summary) on the ray-cast plant (robot.model: raycast, plant/raycast_plant.h), so
 // without MuJoCo rendering or GL: it converges from a small displacement, and the law-side stop
 // statuses come out of the same loop. The target is the shipped natural texture, 0.4 m wide, at
 // Z* = 0.8 m turned 10 deg about the optical axis, seen at 160 x 120.

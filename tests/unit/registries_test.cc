@@ -15,7 +15,7 @@
 #include "features/feature.h"
 #include "core/error.h"
 #include "loop/run_status.h"
-#include "loop/servo_plant.h"
+#include "plant/servo_plant.h"
 #include "perturb/perturbations.h"
 #include "robot/robot_model.h"
 #include "scenario/scenario.h"
@@ -114,7 +114,7 @@ std::vector<std::string> Subcommands() {
   return names;
 }
 
-// Every robot.model value has its plant from the plant registry (loop/plant_list.inc), each
+// Every robot.model value has its plant from the plant registry (plant/plant_list.inc), each
 // plant is in docs/architecture.md's plant table, and an unknown model is refused naming the key.
 TEST(Registries, EveryRobotModelHasAPlant) {
   const std::string arch = test::Slurp(test::SourcePath("docs/architecture.md"));

@@ -11,7 +11,7 @@
 
 #include "core/error.h"
 #include "core/pose.h"
-#include "loop/mujoco_plant.h"
+#include "plant/mujoco_plant.h"
 #include "robot/robot_model.h"
 #include "robot/scene_loader.h"
 #include "scenario/scenario.h"

@@ -1,4 +1,4 @@
-#include "loop/raycast_plant.h"
+#include "plant/raycast_plant.h"
 
 #include <cmath>
 

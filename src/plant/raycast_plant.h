@@ -1,4 +1,4 @@
-// The ray-cast plant (robot.model: raycast; loop/servo_plant.h): the scenario's textured target
+// The ray-cast plant (robot.model: raycast; plant/servo_plant.h): the scenario's textured target
 // alone, ray-cast on the CPU by core/plane_raster.h (one trilinear mipmap sample per pixel, as
 // MuJoCo samples its textures without MSAA, or camera.supersample^2 sub-samples; black around the
 // target; camera.raster: reference renders with core/plane_warp.h's double-precision WarpPlane
@@ -14,7 +14,7 @@
 #pragma once
 #include <memory>
 
-#include "loop/servo_plant.h"
+#include "plant/servo_plant.h"
 
 namespace pmvs {
 

@@ -1,4 +1,4 @@
-#include "loop/servo_plant.h"
+#include "plant/servo_plant.h"
 
 #include "core/error.h"
 
@@ -6,14 +6,14 @@ namespace pmvs {
 
 #define PMVS_PLANT(name, factory, models, threads, description) \
   std::unique_ptr<ServoPlant> factory(const Scenario& s);
-#include "loop/plant_list.inc"
+#include "plant/plant_list.inc"
 #undef PMVS_PLANT
 
 const std::vector<PlantInfo>& PlantRegistry() {
   static const std::vector<PlantInfo> registry = {
 #define PMVS_PLANT(name, factory, models, threads, description) \
   {#name, &factory, models, threads, description},
-#include "loop/plant_list.inc"
+#include "plant/plant_list.inc"
 #undef PMVS_PLANT
   };
   return registry;

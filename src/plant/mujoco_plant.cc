@@ -1,4 +1,4 @@
-#include "loop/mujoco_plant.h"
+#include "plant/mujoco_plant.h"
 
 #include <cmath>
 #include <set>

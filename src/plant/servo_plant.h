@@ -1,9 +1,9 @@
 // What the servo loop drives (docs/architecture.md, "The plant"): a camera that looks at a
 // textured planar target, renders what it sees, and moves by a camera twist held over one frame.
 // RunServo, the recorder and the stop policy see this interface and nothing else. The plants:
-//   MuJoCo (loop/mujoco_plant.h)  robot.model gantry or free_camera: the MJCF scene, rendered off
+//   MuJoCo (plant/mujoco_plant.h)  robot.model gantry or free_camera: the MJCF scene, rendered off
 //                                 screen with OSMesa or EGL, the robot moved by MuJoCo;
-//   ray-cast (loop/raycast_plant.h) robot.model raycast: the textured plane alone, ray-cast on the
+//   ray-cast (plant/raycast_plant.h) robot.model raycast: the textured plane alone, ray-cast on the
 //                                 CPU (core/plane_raster.h), the camera moved exactly by the twist;
 //                                 no MuJoCo model and no GL (an idealised renderer: no lights,
 //                                 shading or anti-aliasing beyond supersampling).

@@ -1,4 +1,4 @@
-// The MuJoCo plant (loop/servo_plant.h): the scene (gantry or free camera, camera, textured
+// The MuJoCo plant (plant/servo_plant.h): the scene (gantry or free camera, camera, textured
 // target), its renderer, and the robot model of robot.model. The target frame used here is the CV
 // one of scenarios/README.md (x along texture columns, y down the rows, z into the target); the
 // MJCF body's frame has y up and z out of the face, so world_T_target = world_T_body *
@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "core/intrinsics.h"
-#include "loop/servo_plant.h"
+#include "plant/servo_plant.h"
 #include "render/renderer.h"
 #include "robot/robot_model.h"
 #include "robot/scene_loader.h"
