@@ -19,7 +19,7 @@ struct FrameRecord {
   PoseError pose;
   bool border_touch = false;  // the target touches the image border (constant-border broken)
   bool joint_limit = false;   // a joint was held at a position limit on the way to this frame
-  double tracking_error = NAN;  // of this frame's twist: robot/robot_model.h FrameMotion
+  double tracking_error = NAN;  // of this frame's twist: robot/frame_motion.h FrameMotion
 };
 
 class RunLog {

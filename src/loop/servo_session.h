@@ -18,7 +18,7 @@
 #include "loop/pose_error.h"
 #include "loop/run_log.h"
 #include "loop/servo_run.h"
-#include "robot/robot_model.h"
+#include "robot/frame_motion.h"
 
 namespace pmvs {
 

@@ -1,6 +1,6 @@
 #include "robot/robot_config.h"
 
-#include "robot/robot_model.h"
+#include "robot/robot_names.h"
 #include "schema/fields.h"
 
 namespace pmvs {

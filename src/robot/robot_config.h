@@ -18,7 +18,7 @@ struct PhysicsConfig {
 struct RobotConfig {
   // What carries the camera: a name in the robot models' registry (src/robot/robot_list.inc):
   // "gantry" (the MJCF gantry, joints, limits, velocity servos) or "free_camera" (moved exactly by
-  // the commanded twist, no joints); or "raycast" (kRaycastModel, robot_model.h).
+  // the commanded twist, no joints); or "raycast" (kRaycastModel, robot_names.h).
   std::string model = "gantry";
   Vector6d joint_velocity_limit = (Vector6d() << 0.5, 0.5, 0.5, 1, 1, 1).finished();
   double damping = 1e-3;  // damped least squares on the Jacobian

@@ -1,6 +1,7 @@
-// What carries the camera (scenario key robot.model; docs/robot_models.md). The run loop only
-// sees this interface: place the camera, then per camera frame hold a camera twist for one frame
-// period and report how the camera actually moved. Models are listed in robot/robot_list.inc;
+// What carries the camera in the MuJoCo world (scenario key robot.model; docs/robot_models.md).
+// The MuJoCo plant (plant/mujoco_plant.h) carries its camera with this interface: place the
+// camera, then per camera frame hold a camera twist for one frame period and report how the
+// camera actually moved. Models are listed in robot/robot_list.inc;
 // adding one is one file, one line there and one test.
 #pragma once
 #include <memory>
@@ -11,22 +12,11 @@
 #include <mujoco/mujoco.h>
 
 #include "core/pose.h"
+#include "robot/frame_motion.h"
 #include "robot/robot_config.h"
+#include "robot/robot_names.h"
 
 namespace pmvs {
-
-// How the camera moved over one frame, against what it was asked.
-struct FrameMotion {
-  Vector6d achieved = Vector6d::Zero();  // log(T0^-1 T1) / dt, CV camera frame
-  // |achieved - commanded| / |commanded|; NaN when |commanded| is below kTrackingFloor.
-  double tracking_error = NAN;
-  bool joint_limit = false;     // a joint was held at a position limit against the command
-  double sigma_min = NAN;       // smallest singular value of the site Jacobian (NaN: no joints)
-  double velocity_scale = 1.0;  // the joint-velocity-limit scaling applied (1 = none)
-};
-
-// Twists smaller than this (m/s and rad/s together) have no meaningful relative tracking error.
-constexpr double kTrackingFloor = 1e-6;
 
 class RobotModel {
  public:
@@ -66,11 +56,6 @@ struct RobotModelInfo {
 };
 
 const std::vector<RobotModelInfo>& RobotModelRegistry();
-// robot.model raycast: no MuJoCo robot, but the ray-cast plant of the servo loop
-// (plant/raycast_plant.h), a free camera in front of the textured plane alone, without GL.
-constexpr const char* kRaycastModel = "raycast";
-// robot.model's allowed values: the registered names, in registry order, then raycast.
-std::vector<std::string> RobotModelNames();
 // Throws InputError naming robot.model and the registered models.
 const RobotModelInfo& FindRobotModel(const std::string& name);
 
