@@ -14,6 +14,7 @@
 #include "plant/servo_plant.h"
 #include "loop/servo_run.h"
 #include "perturb/perturbation_engine.h"
+#include "perturb/perturbed_world.h"
 #include "robot/robot_model.h"
 #include "robot/scene_loader.h"
 #include "scenario/scenario.h"
@@ -182,7 +183,11 @@ std::string WorldPerturbationHash() {
   Scene scene = LoadSceneOnly(s, "gantry.xml");
   mjModel* m = scene.model.get();
   mjData* d = scene.data.get();
-  std::unique_ptr<PerturbationEngine> e = MakePerturbationEngine(s.perturbations, PerturbationContextOf(s), m);
+  PerturbedWorld world;
+  world.m = m;
+  world.d = d;
+  std::unique_ptr<PerturbationEngine> e =
+      MakePerturbationEngine(s.perturbations, PerturbationContextOf(s), &world);
   Hash h;
   auto add_state = [&] {
     for (int i = 0; i < 3 * m->nlight; ++i) {
@@ -198,11 +203,11 @@ std::string WorldPerturbationHash() {
     for (int i = 0; i < m->ntexdata; ++i) texture = texture * 31 + m->tex_rgb[i];
     h.Add(std::to_string(texture));
   };
-  e->ApplyTeach(m, d);
+  e->ApplyTeach(&world);
   mj_forward(m, d);
   add_state();
   for (int i = 0; i <= 30; ++i) {
-    e->ApplyWorld(m, d, 0.1 * i);
+    e->ApplyWorld(&world, 0.1 * i);
     mj_forward(m, d);
     add_state();
   }

@@ -57,7 +57,7 @@ void CalibrationFields(FieldVisitor& v, const std::string& name, CalibrationPert
 }
 
 std::unique_ptr<Perturbation> MakeCalibration(const Perturbations& p, const PerturbationContext&,
-                                              mjModel*) {
+                                              PerturbedWorld*) {
   return std::make_unique<Calibration>(p.calibration);
 }
 

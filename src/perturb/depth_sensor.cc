@@ -58,7 +58,7 @@ void DepthSensorFields(FieldVisitor& v, const std::string& name, DepthSensorPert
 }
 
 std::unique_ptr<Perturbation> MakeDepthSensor(const Perturbations& p, const PerturbationContext&,
-                                              mjModel*) {
+                                              PerturbedWorld*) {
   const DepthSensorPerturbation& d = p.depth_sensor;
   if (d.noise_z2 == 0 && d.quantize_mm == 0 && d.min_range_m == 0 && d.max_range_m == 0 &&
       d.latency_frames == 0) {

@@ -29,7 +29,7 @@ void ExposureFields(FieldVisitor& v, const std::string& name, ExposurePerturbati
 }
 
 std::unique_ptr<Perturbation> MakeExposure(const Perturbations& p, const PerturbationContext&,
-                                           mjModel*) {
+                                           PerturbedWorld*) {
   const ExposurePerturbation& e = p.exposure;
   if (e.gain == 1.0 && e.offset == 0.0) return nullptr;  // nothing to do
   return std::make_unique<Exposure>(e);

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "perturb/perturbation.h"
+#include "perturb/perturbed_world.h"
 #include "perturb/perturbations.h"
 #include "schema/fields.h"
 
@@ -25,8 +26,8 @@ namespace {
 class LightingSchedule : public Perturbation {
  public:
   LightingSchedule(const Perturbations& p, const mjModel* m);
-  void ApplyTeach(mjModel* m, mjData* d, const TextureUpload&) override;
-  void ApplyWorld(mjModel* m, mjData* d, double t, const TextureUpload&) override;
+  void ApplyTeach(PerturbedWorld* w) override;
+  void ApplyWorld(PerturbedWorld* w, double t) override;
 
  private:
   struct State;  // per-light gains and poses
@@ -161,7 +162,9 @@ void LightingSchedule::Write(mjModel* m, mjData* d, const State& s) const {
   }
 }
 
-void LightingSchedule::ApplyTeach(mjModel* m, mjData* d, const TextureUpload&) {
+void LightingSchedule::ApplyTeach(PerturbedWorld* w) {
+  mjModel* m = w->m;
+  mjData* d = w->d;
   State s;
   s.diffuse.assign(nlight_ + 1, Eigen::Vector3d::Ones());
   s.ambient = s.specular = s.diffuse;
@@ -178,7 +181,9 @@ void LightingSchedule::ApplyTeach(mjModel* m, mjData* d, const TextureUpload&) {
   Write(m, d, s);
 }
 
-void LightingSchedule::ApplyWorld(mjModel* m, mjData* d, double t, const TextureUpload&) {
+void LightingSchedule::ApplyWorld(PerturbedWorld* world, double t) {
+  mjModel* m = world->m;
+  mjData* d = world->d;
   State s;
   s.diffuse.assign(nlight_ + 1, Eigen::Vector3d::Ones());
   s.ambient = s.specular = s.diffuse;
@@ -245,11 +250,11 @@ void TeachLightingFields(FieldVisitor& v, const std::string& name,
 
 // Both lists: teach_lighting's line has no mechanism of its own.
 std::unique_ptr<Perturbation> MakeLighting(const Perturbations& p, const PerturbationContext&,
-                                           mjModel* m) {
+                                           PerturbedWorld* w) {
   const bool none = p.lighting.empty() && p.teach_lighting.empty();
-  if (none && m == nullptr) return nullptr;  // nothing to light, and no world to light it in
-  RequireModel(m, p.lighting.empty() ? "teach_lighting" : "lighting");
-  return std::make_unique<LightingSchedule>(p, m);
+  if (none && w == nullptr) return nullptr;  // nothing to light, and no world to light it in
+  RequireWorld(w, p.lighting.empty() ? "teach_lighting" : "lighting");
+  return std::make_unique<LightingSchedule>(p, w->m);
 }
 
 }  // namespace pmvs

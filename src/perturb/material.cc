@@ -2,6 +2,7 @@
 // set once in the model, for the desired image and the run alike.
 #include "core/error.h"
 #include "perturb/perturbation.h"
+#include "perturb/perturbed_world.h"
 #include "perturb/perturbations.h"
 #include "schema/fields.h"
 
@@ -18,9 +19,10 @@ void MaterialFields(FieldVisitor& v, const std::string& name,
 
 // A model-side setting: applied here, nothing to do during the run.
 std::unique_ptr<Perturbation> MakeMaterial(const Perturbations& all, const PerturbationContext&,
-                                           mjModel* m) {
+                                           PerturbedWorld* w) {
   if (!all.material) return nullptr;
-  RequireModel(m, "material");
+  RequireWorld(w, "material");
+  mjModel* m = w->m;
   const MaterialPerturbation& p = *all.material;
   const int g = mj_name2id(m, mjOBJ_GEOM, "target");
   const int mat = g >= 0 ? m->geom_matid[g] : -1;

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "perturb/perturbation.h"
+#include "perturb/perturbed_world.h"
 #include "perturb/perturbations.h"
 #include "schema/fields.h"
 
@@ -29,8 +30,8 @@ std::string SlotName(int i) { return "occluder" + std::to_string(i); }
 class OccluderSet : public Perturbation {
  public:
   OccluderSet(const std::vector<Occluder>& occluders, mjModel* m);
-  void ApplyTeach(mjModel* m, mjData* d, const TextureUpload&) override;
-  void ApplyWorld(mjModel* m, mjData* d, double t, const TextureUpload&) override;
+  void ApplyTeach(PerturbedWorld* w) override;
+  void ApplyWorld(PerturbedWorld* w, double t) override;
   static int CountSlots(const mjModel* m);
 
  private:
@@ -104,11 +105,13 @@ void OccluderSet::Place(mjModel* m, mjData* d, int slot, const double pos[3]) co
   }
 }
 
-void OccluderSet::ApplyTeach(mjModel* m, mjData* d, const TextureUpload&) {
-  for (size_t i = 0; i < body_.size(); ++i) Place(m, d, static_cast<int>(i), kHidden);
+void OccluderSet::ApplyTeach(PerturbedWorld* w) {
+  for (size_t i = 0; i < body_.size(); ++i) Place(w->m, w->d, static_cast<int>(i), kHidden);
 }
 
-void OccluderSet::ApplyWorld(mjModel* m, mjData* d, double t, const TextureUpload&) {
+void OccluderSet::ApplyWorld(PerturbedWorld* w, double t) {
+  mjModel* m = w->m;
+  mjData* d = w->d;
   for (size_t i = 0; i < body_.size(); ++i) {
     if (i < occluders_.size()) {
       const Eigen::Vector3d p = PathPosition(occluders_[i].path, t);
@@ -148,10 +151,10 @@ void OccluderFields(FieldVisitor& v, const std::string& name, std::vector<Occlud
 }
 
 std::unique_ptr<Perturbation> MakeOccluders(const Perturbations& p, const PerturbationContext&,
-                                            mjModel* m) {
-  if (p.occluders.empty() && m == nullptr) return nullptr;
-  RequireModel(m, "occluders");
-  return std::make_unique<OccluderSet>(p.occluders, m);
+                                            PerturbedWorld* w) {
+  if (p.occluders.empty() && w == nullptr) return nullptr;
+  RequireWorld(w, "occluders");
+  return std::make_unique<OccluderSet>(p.occluders, w->m);
 }
 
 }  // namespace pmvs

@@ -1,10 +1,8 @@
 // One perturbation's mechanism, built from its line in perturbation_list.inc. The engine
 // (perturbation_engine.h) holds one per line and calls each hook of each, in the list's order; a
-// hook does nothing unless the mechanism overrides it.
+// hook does nothing unless the mechanism overrides it. No MuJoCo here: the world-side hooks reach
+// the MuJoCo world through a PerturbedWorld, defined in perturbed_world.h.
 #pragma once
-#include <mujoco/mujoco.h>
-
-#include <functional>
 #include <memory>
 #include <string>
 
@@ -15,6 +13,9 @@
 namespace pmvs {
 
 struct Perturbations;  // perturb/perturbations.h
+// The MuJoCo world the world-side mechanisms act on (perturb/perturbed_world.h). A plant without
+// one (the ray-cast plant, plant/raycast_plant.h) passes null.
+struct PerturbedWorld;
 
 // What the mechanisms need to know of the run beyond their own keys.
 struct PerturbationContext {
@@ -22,15 +23,13 @@ struct PerturbationContext {
   std::string robot_model;  // robot.model, for the messages
 };
 
-// Re-uploads a texture a mechanism changed in mjModel to the GL context (Renderer::UploadTexture).
-using TextureUpload = std::function<void(int texid)>;
-
 class Perturbation {
  public:
   virtual ~Perturbation() = default;
   // World side: before the desired image is rendered, and before each frame at simulated time t.
-  virtual void ApplyTeach(mjModel* m, mjData* d, const TextureUpload& upload) {}
-  virtual void ApplyWorld(mjModel* m, mjData* d, double t, const TextureUpload& upload) {}
+  // A mechanism that overrides these was built on a world (RequireWorld), so w is never null here.
+  virtual void ApplyTeach(PerturbedWorld* w) {}
+  virtual void ApplyWorld(PerturbedWorld* w, double t) {}
   // Sensor side: the rendered gray image (0..255) becomes what the sensor delivers.
   virtual void ProcessImage(GrayImage* image, int iteration) {}
   // The rendered depth (metres, 0 for no return) becomes what the depth sensor delivers.
@@ -44,14 +43,15 @@ class Perturbation {
 };
 
 // A world-side mechanism's guard: throws InputError naming perturbations.<key> when there is no
-// MuJoCo model to act on (the ray-cast plant, plant/raycast_plant.h).
-void RequireModel(const mjModel* m, const char* key);
+// MuJoCo world to act on (w null: the ray-cast plant).
+void RequireWorld(const PerturbedWorld* w, const char* key);
 
-// make(scenario, model) of a list line: the mechanism, or nullptr when it has nothing to do during
+// make(scenario, world) of a list line: the mechanism, or nullptr when it has nothing to do during
 // the run (a model-side setting applied at once, or a key another line's mechanism reads). May
-// edit the model and throw InputError naming the key (an unknown light, too many occluders).
+// edit the world's model and throw InputError naming the key (an unknown light, too many
+// occluders).
 using PerturbationFactory = std::unique_ptr<Perturbation> (*)(const Perturbations& p,
                                                               const PerturbationContext& ctx,
-                                                              mjModel* m);
+                                                              PerturbedWorld* w);
 
 }  // namespace pmvs

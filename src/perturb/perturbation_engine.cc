@@ -12,17 +12,17 @@ namespace pmvs {
 
 #define PMVS_PERTURBATION(key, Type, fields, make) \
   std::unique_ptr<Perturbation> make(const Perturbations& p, const PerturbationContext& ctx, \
-                                     mjModel* m);
+                                     PerturbedWorld* w);
 #include "perturb/perturbation_list.inc"
 #undef PMVS_PERTURBATION
 
 std::unique_ptr<Perturbation> NoMechanism(const Perturbations&, const PerturbationContext&,
-                                          mjModel*) {
+                                          PerturbedWorld*) {
   return nullptr;
 }
 
-void RequireModel(const mjModel* m, const char* key) {
-  if (m == nullptr) {
+void RequireWorld(const PerturbedWorld* w, const char* key) {
+  if (w == nullptr) {
     throw InputError(std::string("perturbations.") + key +
                      ": acts on the MuJoCo world, which robot.model raycast does not simulate "
                      "(it renders the textured plane alone)");
@@ -33,21 +33,21 @@ namespace {
 
 class Engine : public PerturbationEngine {
  public:
-  Engine(const Perturbations& s, const PerturbationContext& ctx, mjModel* m) {
+  Engine(const Perturbations& s, const PerturbationContext& ctx, PerturbedWorld* w) {
     for (PerturbationFactory make : {
 #define PMVS_PERTURBATION(key, Type, fields, make) &make,
 #include "perturb/perturbation_list.inc"
 #undef PMVS_PERTURBATION
          }) {
-      if (std::unique_ptr<Perturbation> p = make(s, ctx, m)) parts_.push_back(std::move(p));
+      if (std::unique_ptr<Perturbation> p = make(s, ctx, w)) parts_.push_back(std::move(p));
     }
   }
 
-  void ApplyTeach(mjModel* m, mjData* d) override {
-    for (auto& p : parts_) p->ApplyTeach(m, d, upload_);
+  void ApplyTeach(PerturbedWorld* w) override {
+    for (auto& p : parts_) p->ApplyTeach(w);
   }
-  void ApplyWorld(mjModel* m, mjData* d, double t) override {
-    for (auto& p : parts_) p->ApplyWorld(m, d, t, upload_);
+  void ApplyWorld(PerturbedWorld* w, double t) override {
+    for (auto& p : parts_) p->ApplyWorld(w, t);
   }
   GrayImage ProcessImage(const GrayImage& rendered, int iteration) override {
     GrayImage image = rendered;
@@ -85,8 +85,8 @@ class Engine : public PerturbationEngine {
 
 std::unique_ptr<PerturbationEngine> MakePerturbationEngine(const Perturbations& p,
                                                            const PerturbationContext& ctx,
-                                                           mjModel* m) {
-  return std::make_unique<Engine>(p, ctx, m);
+                                                           PerturbedWorld* w) {
+  return std::make_unique<Engine>(p, ctx, w);
 }
 
 }  // namespace pmvs

@@ -5,10 +5,8 @@
 //   world side (what the camera really sees): lighting, material, occluders, static occlusion;
 //   sensor side (what the image becomes): noise, quantisation, blur, vignetting, latency;
 //   controller side (what the law believes): calibration errors.
+// No MuJoCo here: the world-side hooks take the plant's PerturbedWorld (perturbed_world.h).
 #pragma once
-#include <mujoco/mujoco.h>
-
-#include <functional>
 #include <memory>
 
 #include "core/image.h"
@@ -22,10 +20,11 @@ namespace pmvs {
 class PerturbationEngine {
  public:
   virtual ~PerturbationEngine() = default;
-  // Before the desired image is rendered: the teach lighting (and no occlusion).
-  virtual void ApplyTeach(mjModel* m, mjData* d) = 0;
-  // Before each frame of the run is rendered, at simulated time t: lights, occluders, material.
-  virtual void ApplyWorld(mjModel* m, mjData* d, double t) = 0;
+  // Before the desired image is rendered: the teach lighting (and no occlusion). w is the world
+  // the engine was made with (null without one: then no world-side mechanism was built).
+  virtual void ApplyTeach(PerturbedWorld* w) = 0;
+  // Before each frame of the run is rendered, at simulated time t: lights, occluders, texture.
+  virtual void ApplyWorld(PerturbedWorld* w, double t) = 0;
   // The rendered gray image (0..255) becomes what the sensor delivers at this frame (noise, blur,
   // vignetting, quantisation, latency). Deterministic for a given seed.
   virtual GrayImage ProcessImage(const GrayImage& rendered, int iteration) = 0;
@@ -42,24 +41,20 @@ class PerturbationEngine {
   // perturbations.robot.control_rate_hz: the twist that reaches the joints at this frame, updated
   // every CommandHoldFrames frames and held in between (the law still runs every frame).
   virtual Vector6d HoldCommand(const Vector6d& v_camera, int iteration) = 0;
-  // Static occlusion edits the texture in mjModel; the renderer must re-upload it to its GL
-  // context (Renderer::UploadTexture). Set by the loop; unset, texture edits are not shown.
-  void set_texture_uploader(std::function<void(int texid)> f) { upload_ = std::move(f); }
-
- protected:
-  std::function<void(int)> upload_;
 };
 
 // Frames per command update: max(1, round(camera.rate_hz / perturbations.robot.control_rate_hz)),
 // 1 when control_rate_hz is unset.
 int CommandHoldFrames(const Perturbations& p, double rate_hz);
 
-// Builds the engine for a scenario's perturbations. Throws InputError naming the key when a
-// perturbation refers to something the model does not have (e.g. an unknown light). Applies the
-// model-side settings at once: target material, occluder geoms, joint_velocity_saturation (caps
-// every actuator's ctrlrange), so call it after CreateServoWorld.
+// Builds the engine for a scenario's perturbations on world w (null: no MuJoCo world, and every
+// world-side key refused, RequireWorld). Throws InputError naming the key when a perturbation
+// refers to something the model does not have (e.g. an unknown light). Applies the model-side
+// settings at once: target material, occluder geoms, joint_velocity_saturation (caps every
+// actuator's ctrlrange), so call it once the world is built (plant/mujoco_plant.h,
+// CreateServoWorld).
 std::unique_ptr<PerturbationEngine> MakePerturbationEngine(const Perturbations& p,
                                                            const PerturbationContext& ctx,
-                                                           mjModel* m);
+                                                           PerturbedWorld* w);
 
 }  // namespace pmvs

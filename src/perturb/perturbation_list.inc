@@ -2,8 +2,8 @@
 //   PMVS_PERTURBATION(key, Type, fields, make)   // file
 // perturbations.<key> holds a Type (declared in <file>.h); fields(FieldVisitor&, key, Type&)
 // describes its keys (docs/schema.md) and make(const Perturbations&, const PerturbationContext&,
-// mjModel*) builds its mechanism (perturbation.h; nullptr when it has nothing to do), both defined
-// in <file>.cc. The recipe is in the README, "Adding ...".
+// PerturbedWorld*) builds its mechanism (perturbation.h; nullptr when it has nothing to do), both
+// defined in <file>.cc. The recipe is in the README, "Adding ...".
 PMVS_PERTURBATION(lighting, std::vector<LightingEvent>, LightingFields, MakeLighting)  // lighting_schedule
 PMVS_PERTURBATION(teach_lighting, std::vector<LightingEvent>, TeachLightingFields, NoMechanism)  // lighting_schedule (lighting's mechanism reads it)
 PMVS_PERTURBATION(material, std::optional<MaterialPerturbation>, MaterialFields, MakeMaterial)  // material

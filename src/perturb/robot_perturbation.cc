@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "perturb/perturbation.h"
+#include "perturb/perturbed_world.h"
 #include "perturb/perturbation_engine.h"
 #include "core/error.h"
 #include "perturb/perturbations.h"
@@ -46,9 +47,11 @@ void RobotPerturbationFields(FieldVisitor& v, const std::string& name, RobotPert
 }
 
 std::unique_ptr<Perturbation> MakeRobotPerturbation(const Perturbations& p,
-                                                    const PerturbationContext& ctx, mjModel* m) {
+                                                    const PerturbationContext& ctx,
+                                                    PerturbedWorld* w) {
   if (const auto& sat = p.robot.joint_velocity_saturation) {
-    RequireModel(m, "robot.joint_velocity_saturation");
+    RequireWorld(w, "robot.joint_velocity_saturation");
+    mjModel* m = w->m;
     if (m->nu == 0) {
       throw InputError("perturbations.robot.joint_velocity_saturation: robot.model " +
                        ctx.robot_model + " has no joints to saturate");

@@ -117,7 +117,7 @@ void SensorFields(FieldVisitor& v, const std::string& name, SensorPerturbation& 
 }
 
 std::unique_ptr<Perturbation> MakeSensor(const Perturbations& p, const PerturbationContext&,
-                                         mjModel*) {
+                                         PerturbedWorld*) {
   return std::make_unique<SensorModel>(p.sensor);
 }
 

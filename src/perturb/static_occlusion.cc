@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "perturb/perturbation.h"
+#include "perturb/perturbed_world.h"
 #include "perturb/perturbations.h"
 #include "schema/fields.h"
 
@@ -17,12 +18,8 @@ namespace {
 class TexturePainter : public Perturbation {
  public:
   TexturePainter(const std::vector<StaticOcclusion>& rects, const mjModel* m);
-  void ApplyTeach(mjModel* m, mjData*, const TextureUpload& upload) override {
-    Upload(Set(m, false), upload);
-  }
-  void ApplyWorld(mjModel* m, mjData*, double, const TextureUpload& upload) override {
-    Upload(Set(m, true), upload);
-  }
+  void ApplyTeach(PerturbedWorld* w) override { Upload(Set(w->m, false), w->upload); }
+  void ApplyWorld(PerturbedWorld* w, double) override { Upload(Set(w->m, true), w->upload); }
 
  private:
   // Returns the texture id to re-upload, or -1 when unchanged.
@@ -84,10 +81,10 @@ void StaticOcclusionFields(FieldVisitor& v, const std::string& name,
 }
 
 std::unique_ptr<Perturbation> MakeStaticOcclusion(const Perturbations& p, const PerturbationContext&,
-                                                  mjModel* m) {
-  if (p.static_occlusion.empty() && m == nullptr) return nullptr;
-  RequireModel(m, "static_occlusion");
-  return std::make_unique<TexturePainter>(p.static_occlusion, m);
+                                                  PerturbedWorld* w) {
+  if (p.static_occlusion.empty() && w == nullptr) return nullptr;
+  RequireWorld(w, "static_occlusion");
+  return std::make_unique<TexturePainter>(p.static_occlusion, w->m);
 }
 
 }  // namespace pmvs

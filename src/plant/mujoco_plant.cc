@@ -56,6 +56,10 @@ std::unique_ptr<ServoWorld> CreateServoWorld(const Scenario& s) {
     throw;
   }
   w->k = w->renderer->intrinsics(w->scene.camera_id);
+  w->perturbed.m = m;
+  w->perturbed.d = w->d();
+  Renderer* renderer = w->renderer.get();
+  w->perturbed.upload = [renderer](int id) { renderer->UploadTexture(id); };
   mj_forward(m, w->d());
   return w;
 }
@@ -68,6 +72,13 @@ class MujocoPlant : public ServoPlant {
   // copies it back.
   MujocoPlant(const Scenario& s) : w_(CreateServoWorld(s)), built_(mj_copyModel(nullptr, w_->m())) {
     overview_ = mj_name2id(w_->m(), mjOBJ_CAMERA, "overview");
+    // The texture uploads of the perturbations, remembered for Reset.
+    Renderer* renderer = w_->renderer.get();
+    std::set<int>* edited = &edited_textures_;
+    w_->perturbed.upload = [renderer, edited](int id) {
+      renderer->UploadTexture(id);
+      edited->insert(id);
+    };
   }
 
   const Intrinsics& intrinsics() const override { return w_->k; }
@@ -95,18 +106,11 @@ class MujocoPlant : public ServoPlant {
   }
 
   std::unique_ptr<PerturbationEngine> MakePerturbations(const Scenario& s) override {
-    std::unique_ptr<PerturbationEngine> e = MakePerturbationEngine(s.perturbations, PerturbationContextOf(s), w_->m());
-    Renderer* renderer = w_->renderer.get();
-    std::set<int>* edited = &edited_textures_;
-    e->set_texture_uploader([renderer, edited](int id) {
-      renderer->UploadTexture(id);
-      edited->insert(id);
-    });
-    return e;
+    return MakePerturbationEngine(s.perturbations, PerturbationContextOf(s), &w_->perturbed);
   }
-  void ApplyTeachPerturbations(PerturbationEngine& e) override { e.ApplyTeach(w_->m(), w_->d()); }
+  void ApplyTeachPerturbations(PerturbationEngine& e) override { e.ApplyTeach(&w_->perturbed); }
   void ApplyWorldPerturbations(PerturbationEngine& e) override {
-    e.ApplyWorld(w_->m(), w_->d(), w_->d()->time);
+    e.ApplyWorld(&w_->perturbed, w_->d()->time);
   }
 
   bool HasOverview() const override { return overview_ >= 0; }

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "core/intrinsics.h"
+#include "perturb/perturbed_world.h"
 #include "plant/servo_plant.h"
 #include "render/renderer.h"
 #include "robot/robot_model.h"
@@ -24,6 +25,8 @@ struct ServoWorld {
   std::unique_ptr<RobotModel> robot;  // robot.model
   Eigen::Isometry3d world_T_target = Eigen::Isometry3d::Identity();  // CV target frame
   Intrinsics k;  // the true intrinsics of the rendered camera
+  // What the perturbations act on: m(), d(), and texture edits uploaded to the renderer.
+  PerturbedWorld perturbed;
 
   mjModel* m() const { return scene.model.get(); }
   mjData* d() const { return scene.data.get(); }

@@ -93,14 +93,13 @@ class RaycastPlant : public ServoPlant {
     time_ = 0;
   }
 
-  // No MuJoCo model: the mechanisms that act on it refuse to be built (perturb/perturbation.h).
+  // No MuJoCo world: the mechanisms that act on it refuse to be built (perturb/perturbation.h,
+  // RequireWorld).
   std::unique_ptr<PerturbationEngine> MakePerturbations(const Scenario& s) override {
     return MakePerturbationEngine(s.perturbations, PerturbationContextOf(s), nullptr);
   }
-  void ApplyTeachPerturbations(PerturbationEngine& e) override { e.ApplyTeach(nullptr, nullptr); }
-  void ApplyWorldPerturbations(PerturbationEngine& e) override {
-    e.ApplyWorld(nullptr, nullptr, time_);
-  }
+  void ApplyTeachPerturbations(PerturbationEngine& e) override { e.ApplyTeach(nullptr); }
+  void ApplyWorldPerturbations(PerturbationEngine& e) override { e.ApplyWorld(nullptr, time_); }
   std::string RendererDescription() const override {
     const std::string n = std::to_string(raster_opt_.supersample);
     if (reference_) return "ray-cast plane (core/plane_warp, " + n + " x " + n + " sub-samples; no GL)";

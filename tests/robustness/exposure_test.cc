@@ -23,7 +23,7 @@ Scenario Baseline(std::vector<std::string> sets) {
 
 std::unique_ptr<PerturbationEngine> Engine(const Scenario& s, std::unique_ptr<ServoWorld>* world) {
   *world = CreateServoWorld(s);
-  return MakePerturbationEngine(s.perturbations, PerturbationContextOf(s), (*world)->m());
+  return MakePerturbationEngine(s.perturbations, PerturbationContextOf(s), &(*world)->perturbed);
 }
 
 TEST(Exposure, ImageBecomesGainTimesIPlusOffsetBeforeTheSensor) {

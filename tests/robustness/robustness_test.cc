@@ -47,16 +47,15 @@ Outcome RunScenario(const Scenario& s) { return test::RunQuiet(s, "robustness");
 // A world at the desired pose of scenario s, with its engine, for the mechanism tests.
 struct Bench {
   explicit Bench(const Scenario& sc) : s(sc), world(CreateServoWorld(s)) {
-    engine = MakePerturbationEngine(s.perturbations, PerturbationContextOf(s), world->m());
-    engine->set_texture_uploader([this](int id) { world->renderer->UploadTexture(id); });
+    engine = MakePerturbationEngine(s.perturbations, PerturbationContextOf(s), &world->perturbed);
     world->PlaceCamera(world->world_T_target * DesiredTargetPose(s).inverse());
   }
   GrayImage Teach() {
-    engine->ApplyTeach(world->m(), world->d());
+    engine->ApplyTeach(&world->perturbed);
     return world->RenderGray();
   }
   GrayImage At(double t) {
-    engine->ApplyWorld(world->m(), world->d(), t);
+    engine->ApplyWorld(&world->perturbed, t);
     return world->RenderGray();
   }
   Scenario s;
@@ -92,24 +91,24 @@ TEST(Lighting, StepRampSineFollowTheirSchedule) {
   mjModel* m = b.world->m();
   const int key = mj_name2id(m, mjOBJ_LIGHT, "key"), fill = mj_name2id(m, mjOBJ_LIGHT, "fill");
   const float key0 = m->light_diffuse[3 * key], fill0 = m->light_diffuse[3 * fill];
-  b.engine->ApplyWorld(m, b.world->d(), 0.5);
+  b.engine->ApplyWorld(&b.world->perturbed, 0.5);
   EXPECT_FLOAT_EQ(m->light_diffuse[3 * key], key0);
   EXPECT_FLOAT_EQ(m->light_diffuse[3 * fill], fill0);
-  b.engine->ApplyWorld(m, b.world->d(), 2.0);  // ramp halfway, step over
+  b.engine->ApplyWorld(&b.world->perturbed, 2.0);  // ramp halfway, step over
   EXPECT_NEAR(m->light_diffuse[3 * key], 0.75 * key0, 1e-6);
   EXPECT_FLOAT_EQ(m->light_diffuse[3 * fill], fill0);
-  b.engine->ApplyWorld(m, b.world->d(), 1.5);
+  b.engine->ApplyWorld(&b.world->perturbed, 1.5);
   EXPECT_NEAR(m->light_diffuse[3 * fill], 2 * fill0, 1e-6);
-  b.engine->ApplyWorld(m, b.world->d(), 10.0);  // ramp held at its end
+  b.engine->ApplyWorld(&b.world->perturbed, 10.0);  // ramp held at its end
   EXPECT_NEAR(m->light_diffuse[3 * key], 0.5 * key0, 1e-6);
-  b.engine->ApplyTeach(m, b.world->d());  // teach: the model's own values
+  b.engine->ApplyTeach(&b.world->perturbed);  // teach: the model's own values
   EXPECT_FLOAT_EQ(m->light_diffuse[3 * key], key0);
 }
 
 TEST(Lighting, UnknownLightIsAnInputError) {
   const Scenario s = Load("baseline", {"perturbations.lighting=[{light: sun, diffuse: 2}]"});
   auto w = CreateServoWorld(s);
-  EXPECT_THROW(MakePerturbationEngine(s.perturbations, PerturbationContextOf(s), w->m()), InputError);
+  EXPECT_THROW(MakePerturbationEngine(s.perturbations, PerturbationContextOf(s), &w->perturbed), InputError);
 }
 
 TEST(StaticOcclusion, PaintedInTheRunNotInTheDesiredImage) {
@@ -144,7 +143,7 @@ TEST(Occluders, MoveAlongTheirPathAndHideAtTeach) {
                                  ", {path: [{t_s: 0, position_m: [0,0,0]}]}"
                                  ", {path: [{t_s: 0, position_m: [0,0,0]}]}]"});
   auto w = CreateServoWorld(s);
-  EXPECT_THROW(MakePerturbationEngine(s.perturbations, PerturbationContextOf(s), w->m()), InputError);  // 5 occluders, 4 slots
+  EXPECT_THROW(MakePerturbationEngine(s.perturbations, PerturbationContextOf(s), &w->perturbed), InputError);  // 5 occluders, 4 slots
 }
 
 TEST(Sensor, NoiseIsSeededAndZeroMean) {
@@ -152,7 +151,7 @@ TEST(Sensor, NoiseIsSeededAndZeroMean) {
   auto make = [](int seed) {
     Scenario s = Load("noise_5", {"perturbations.sensor.seed=" + std::to_string(seed)});
     auto w = CreateServoWorld(s);
-    return MakePerturbationEngine(s.perturbations, PerturbationContextOf(s), w->m());
+    return MakePerturbationEngine(s.perturbations, PerturbationContextOf(s), &w->perturbed);
   };
   auto a = make(3), b = make(3), c = make(4);
   const GrayImage ia = a->ProcessImage(flat, 0), ib = b->ProcessImage(flat, 0);
@@ -168,7 +167,7 @@ TEST(Sensor, BlurVignettingQuantisationLatency) {
   auto engine = [](const std::string& sets) {
     Scenario s = Load("baseline", {"perturbations.sensor=" + sets});
     auto w = CreateServoWorld(s);
-    return MakePerturbationEngine(s.perturbations, PerturbationContextOf(s), w->m());
+    return MakePerturbationEngine(s.perturbations, PerturbationContextOf(s), &w->perturbed);
   };
   GrayImage img = GrayImage::Zero(60, 80);
   img(30, 40) = 255;
@@ -195,7 +194,7 @@ TEST(Calibration, IntrinsicsZstarHandEyeAndCommandRate) {
                                  "perturbations.robot={control_rate_hz: 10, "
                                  "joint_velocity_saturation: 0.05}"});
   auto w = CreateServoWorld(s);
-  auto e = MakePerturbationEngine(s.perturbations, PerturbationContextOf(s), w->m());
+  auto e = MakePerturbationEngine(s.perturbations, PerturbationContextOf(s), &w->perturbed);
   const Intrinsics k = e->ControllerIntrinsics(w->k);
   EXPECT_DOUBLE_EQ(k.fx, 1.1 * w->k.fx);
   EXPECT_DOUBLE_EQ(k.fy, 0.9 * w->k.fy);
