@@ -77,11 +77,11 @@ std::string RunRecorder::CheckOutput(const std::string& dir, const RunOptions& o
 }
 
 RunRecorder::RunRecorder(const Scenario& sc, const RunOptions& opt, const std::string& dir,
-                         ServoPlant& plant)
-    : sc_(sc), opt_(opt), dir_(dir), plant_(plant) {
+                         PlantCamera& camera)
+    : sc_(sc), opt_(opt), dir_(dir), camera_(camera) {
   // --video: the external view too, every frame_every frames (every frame when that is 0).
   if (opt_.video && opt_.write_frames) {
-    overview_ = plant_.HasOverview();
+    overview_ = camera_.HasOverview();
     if (!overview_) {
       throw InputError("--video: the scene has no camera named \"overview\" (robot.model " +
                        sc.robot.model + ")");
@@ -112,7 +112,7 @@ void RunRecorder::Images(int it, const GrayImage& img, const DepthImage* depth) 
     if (WantsDepth() && depth) WriteDepthPng(FramePath(dir_, "depth", it), *depth);
   }
   if (video) {
-    WritePng(FramePath(dir_, "overview", it), plant_.RenderOverview());
+    WritePng(FramePath(dir_, "overview", it), camera_.RenderOverview());
   }
 }
 

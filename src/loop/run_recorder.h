@@ -13,7 +13,8 @@
 #include "loop/frame_observer.h"
 #include "loop/run_log.h"
 #include "loop/servo_run.h"
-#include "plant/servo_plant.h"
+#include "plant/camera.h"
+#include "robot/frame_motion.h"
 
 namespace pmvs {
 
@@ -29,7 +30,7 @@ class RunRecorder : public FrameObserver {
   // them. Before anything slow, so that a bad folder fails at once. Returns dir.
   static std::string CheckOutput(const std::string& dir, const RunOptions& opt, bool overwrite);
   RunRecorder(const Scenario& sc, const RunOptions& opt, const std::string& dir,
-              ServoPlant& plant);
+              PlantCamera& camera);  // its overview, for --video
   // After teaching: desired.png, and the log.csv header for the law's features and diagnostics.
   void Taught(const GrayImage& desired, const std::vector<std::string>& feature_names,
               const std::vector<std::string>& diagnostic_names,
@@ -62,7 +63,7 @@ class RunRecorder : public FrameObserver {
   const Scenario& sc_;
   const RunOptions& opt_;
   std::string dir_;
-  ServoPlant& plant_;
+  PlantCamera& camera_;
   GrayImage desired_;
   bool overview_ = false;
   int video_every_ = 1, border_frames_ = 0;

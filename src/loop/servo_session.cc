@@ -82,7 +82,8 @@ struct ServoSession::State {
                             : std::string()),
         law(MakeServoLaw(sc.servo)),
         plant(kept ? std::move(kept) : MakeServoPlant(sc)),
-        recorder(sc, opt, dir, *plant),
+        camera(*plant), carrier(*plant), world(*plant),
+        recorder(sc, opt, dir, camera),
         windows(MakeStopWindows(sc.servo.stop, LawGain(*law, sc.servo), 1.0 / sc.camera.rate_hz)),
         stop(sc.servo, windows) {}
 
@@ -92,6 +93,10 @@ struct ServoSession::State {
   std::string dir;
   std::unique_ptr<ServoLaw> law;
   std::unique_ptr<ServoPlant> plant;
+  // The plant by concern (plant/servo_plant.h): each step uses the narrowest.
+  PlantCamera& camera;
+  PlantCarrier& carrier;
+  PlantWorld& world;
   RunRecorder recorder;
   StopWindows windows;
   StopPolicy stop;
@@ -119,10 +124,10 @@ using State = ServoSession::State;
 
 void Prepare(State& r) {
   // Perturbations: world, sensor and controller side (src/perturb).
-  r.perturb = r.plant->MakePerturbations(r.sc);
-  r.k_ctl = r.perturb->ControllerIntrinsics(r.plant->intrinsics());
-  r.w_T_des = r.plant->world_T_target() * DesiredTargetPose(r.sc).inverse();
-  r.w_T_init = r.plant->world_T_target() * InitialTargetPose(r.sc).inverse();
+  r.perturb = r.world.MakePerturbations(r.sc);
+  r.k_ctl = r.perturb->ControllerIntrinsics(r.camera.intrinsics());
+  r.w_T_des = r.world.world_T_target() * DesiredTargetPose(r.sc).inverse();
+  r.w_T_init = r.world.world_T_target() * InitialTargetPose(r.sc).inverse();
 }
 
 // Render the desired view, as a robot is taught by showing, then go to the initial pose. With
@@ -130,25 +135,24 @@ void Prepare(State& r) {
 // (ServoSession::Reset), the camera goes through the same motions but the view is not rendered
 // again.
 void Teach(State& r, const TaughtView* seen = nullptr) {
-  ServoPlant& w = *r.plant;
-  w.PlaceCamera(r.w_T_des);
-  w.ApplyTeachPerturbations(*r.perturb);
+  r.carrier.PlaceCamera(r.w_T_des);
+  r.world.ApplyTeachPerturbations(*r.perturb);
   const DepthNeeds needs = r.law->DepthNeeded();
   const bool depth = needs.at_teach || r.recorder.WantsDepth();
   if (seen && (!depth || seen->depth.size())) {
     r.taught = *seen;
   } else if (depth) {
-    w.RenderGrayDepth(&r.taught.desired, &r.taught.depth);
+    r.camera.RenderGrayDepth(&r.taught.desired, &r.taught.depth);
   } else {
-    r.taught.desired = w.RenderGray();
+    r.taught.desired = r.camera.RenderGray();
   }
   const GrayImage& desired = r.taught.desired;
-  Plane plane_des = PlaneFromPose(w.TargetInCamera());
+  Plane plane_des = PlaneFromPose(r.plant->TargetInCamera());
   const double zscale = r.perturb->ControllerZstar(1.0 / plane_des.C) * plane_des.C;
   plane_des.A /= zscale, plane_des.B /= zscale, plane_des.C /= zscale;
   r.law->Teach(desired, r.k_ctl,
                TaughtDepth(plane_des, needs.at_teach ? &r.taught.depth : nullptr));
-  w.PlaceCamera(r.w_T_init);
+  r.carrier.PlaceCamera(r.w_T_init);
   r.recorder.Taught(desired, r.law->FeatureNames(), r.law->DiagnosticNames(),
                     r.taught.depth.size() ? &r.taught.depth : nullptr);
   for (FrameObserver* o : r.opt.observers) {
@@ -162,25 +166,24 @@ void Teach(State& r, const TaughtView* seen = nullptr) {
 // Camera frame `it`: render, the law's command, the stop policy. A stopping frame is logged at
 // once, with a zero twist (nothing reaches the robot after a stop).
 void Observe(State& r, int it) {
-  ServoPlant& w = *r.plant;
   r.it = it;
   r.t0 = Clock::now();
-  w.ApplyWorldPerturbations(*r.perturb);
+  r.world.ApplyWorldPerturbations(*r.perturb);
   if (r.law->DepthNeeded().per_frame || r.opt.render_depth || r.recorder.WantsDepth()) {
     GrayImage gray;
-    w.RenderGrayDepth(&gray, &r.depth);
+    r.camera.RenderGrayDepth(&gray, &r.depth);
     r.image = r.perturb->ProcessImage(std::move(gray), it);
     r.perturb->ProcessDepth(&r.depth, it);
   } else {
-    r.image = r.perturb->ProcessImage(w.RenderGray(), it);
+    r.image = r.perturb->ProcessImage(r.camera.RenderGray(), it);
   }
   r.t1 = Clock::now();
   ServoFrame f;
   f.image = &r.image;
   f.k = r.k_ctl;
   f.iteration = it;
-  f.t = w.time();
-  const Eigen::Isometry3d c_T_t = w.TargetInCamera();
+  f.t = r.world.time();
+  const Eigen::Isometry3d c_T_t = r.plant->TargetInCamera();
   f.true_plane = PlaneFromPose(c_T_t);
   if (r.depth.size()) f.depth = &r.depth;
   r.cmd = r.law->Step(f);
@@ -189,22 +192,22 @@ void Observe(State& r, int it) {
   FrameRecord& rec = r.rec;
   rec = FrameRecord();
   rec.iteration = it;
-  rec.t = w.time();
+  rec.t = r.world.time();
   rec.cmd = &r.cmd;
-  rec.q = w.JointPositions();
-  rec.qdot = w.JointVelocities();
-  rec.pose = ComputePoseError(r.w_T_des, w.CameraPose());
+  rec.q = r.carrier.JointPositions();
+  rec.qdot = r.carrier.JointVelocities();
+  rec.pose = ComputePoseError(r.w_T_des, r.carrier.CameraPose());
   rec.border_touch = TouchesBorder(r.image, r.sc.servo.border.margin_px);
   rec.joint_limit = r.arrived.joint_limit;
 
   FrameFacts facts;
   facts.cmd = &r.cmd;
-  facts.speed = std::max(r.cmd.v.norm(), w.Speed());
+  facts.speed = std::max(r.cmd.v.norm(), r.carrier.Speed());
   facts.interrupted = InterruptRequested();
   facts.border_touch = rec.border_touch;
   facts.joint_limit = rec.joint_limit;
   facts.plane_distance_m = PlaneDistance(c_T_t);
-  facts.camera_pose = w.CameraPose();
+  facts.camera_pose = r.carrier.CameraPose();
   r.verdict = r.stop.Check(facts);
   if (r.verdict) r.cmd.v.setZero();
   ObservedFrame seen;
@@ -226,7 +229,6 @@ void Observe(State& r, int it) {
 
 // The observed frame's twist v for one frame period, its log row, then the next frame.
 void Act(State& r, const Vector6d& v) {
-  ServoPlant& w = *r.plant;
   if (!v.allFinite()) {
     r.cmd.v.setZero();
     r.verdict = StopVerdict{RunStatus::kNonFinite, "twist",
@@ -238,7 +240,7 @@ void Act(State& r, const Vector6d& v) {
   }
   r.cmd.v = v;  // the log shows the twist that was sent
   const Vector6d vc = r.perturb->HoldCommand(r.perturb->ControllerTwistToCamera(v), r.it);
-  const FrameMotion motion = w.Move(vc, 1.0 / r.sc.camera.rate_hz);
+  const FrameMotion motion = r.carrier.Move(vc, 1.0 / r.sc.camera.rate_hz);
   r.rec.tracking_error = motion.tracking_error;
   r.recorder.Row(r.rec, &motion);
   r.recorder.Timing(r.t0, r.t1, r.t2, Clock::now());
@@ -253,9 +255,8 @@ void Act(State& r, const Vector6d& v) {
 }
 
 nlohmann::json Summarize(State& r, StopVerdict verdict, int iterations) {
-  ServoPlant& w = *r.plant;
   const ServoCommand& cmd = r.cmd;
-  const PoseError final_error = ComputePoseError(r.w_T_des, w.CameraPose());
+  const PoseError final_error = ComputePoseError(r.w_T_des, r.carrier.CameraPose());
   const bool success = JudgeArrival(r.sc.success, final_error, &verdict);
   const CauseEvidence evidence{success, &r.stop.errors(), &r.stop.jumps(), r.windows,
                                &r.recorder.robot_trace()};
@@ -266,7 +267,7 @@ nlohmann::json Summarize(State& r, StopVerdict verdict, int iterations) {
   s["stop_rule"] = verdict.rule;
   s["failure"] = ToJson(ClassifyFailure(verdict, evidence));
   s["iterations"] = iterations;
-  s["sim_time_s"] = w.time();
+  s["sim_time_s"] = r.world.time();
   s["final_pose_error"] = ToJson(final_error);
   s["success_tolerance"] = {{"translation_mm", r.sc.success.translation_mm},
                             {"rotation_deg", r.sc.success.rotation_deg}};
@@ -285,9 +286,9 @@ nlohmann::json Summarize(State& r, StopVerdict verdict, int iterations) {
       r.sc.servo.interaction != Interaction::kDesired && r.sc.servo.depth == DepthMode::kPlane;
   s["depth"] = FieldVisitor::NameOf(r.sc.servo.depth, DepthModeNames());
   s["timing"] = r.recorder.TimingJson();
-  const Intrinsics& k = w.intrinsics();
+  const Intrinsics& k = r.camera.intrinsics();
   s["intrinsics"] = {{"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx}, {"cy", k.cy}};
-  s["gl"] = w.RendererDescription();
+  s["gl"] = r.camera.RendererDescription();
   s["scenario"] = ToJson(r.sc);
   s["versions"] = SoftwareVersions();
   return s;
@@ -337,7 +338,7 @@ void ServoSession::Reset(const Scenario& sc, const RunOptions& opt) {
                      "cannot change (make a new session)");
   }
   std::unique_ptr<State> old = std::move(r_);
-  old->plant->Reset();
+  old->world.Reset();
   const bool same_view = ViewKeys(before) == ViewKeys(after);
   const TaughtView seen = std::move(old->taught);
   std::unique_ptr<ServoPlant> plant = std::move(old->plant);
@@ -390,8 +391,8 @@ const Intrinsics& ServoSession::intrinsics() const { return r_->k_ctl; }
 PoseError ServoSession::pose_error() const { return r_->rec.pose; }
 const FrameRecord& ServoSession::record() const { return r_->rec; }
 const FrameMotion& ServoSession::motion() const { return r_->arrived; }
-Eigen::Isometry3d ServoSession::camera_pose() const { return r_->plant->CameraPose(); }
+Eigen::Isometry3d ServoSession::camera_pose() const { return r_->carrier.CameraPose(); }
 const ServoLaw& ServoSession::law() const { return *r_->law; }
-RgbImage ServoSession::RenderRgb() { return r_->plant->RenderRgb(); }
+RgbImage ServoSession::RenderRgb() { return r_->camera.RenderRgb(); }
 
 }  // namespace pmvs

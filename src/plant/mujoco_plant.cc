@@ -81,21 +81,29 @@ class MujocoPlant : public ServoPlant {
     };
   }
 
+  // The camera (plant/camera.h): MuJoCo's renderer.
   const Intrinsics& intrinsics() const override { return w_->k; }
-  const Eigen::Isometry3d& world_T_target() const override { return w_->world_T_target; }
+  GrayImage RenderGray() override { return w_->RenderGray(); }
+  RgbImage RenderRgb() override { return w_->renderer->RenderRgb(w_->d(), w_->scene.camera_id); }
+  void RenderGrayDepth(GrayImage* gray, DepthImage* depth) override {
+    w_->renderer->RenderGrayDepth(w_->d(), w_->scene.camera_id, gray, depth);
+  }
+  bool HasOverview() const override { return overview_ >= 0; }
+  RgbImage RenderOverview() override { return w_->renderer->RenderRgb(w_->d(), overview_); }
+  std::string RendererDescription() const override { return w_->renderer->gl().description(); }
+
+  // The carrier (plant/carrier.h): the robot model of robot.model.
   Eigen::Isometry3d CameraPose() const override { return w_->CameraPose(); }
   void PlaceCamera(const Eigen::Isometry3d& world_T_camera) override {
     w_->PlaceCamera(world_T_camera);
   }
-  GrayImage RenderGray() override { return w_->RenderGray(); }
-  void RenderGrayDepth(GrayImage* gray, DepthImage* depth) override {
-    w_->renderer->RenderGrayDepth(w_->d(), w_->scene.camera_id, gray, depth);
-  }
-  RgbImage RenderRgb() override { return w_->renderer->RenderRgb(w_->d(), w_->scene.camera_id); }
   FrameMotion Move(const Vector6d& v_c, double dt) override { return w_->robot->Move(v_c, dt); }
   double Speed() const override { return w_->robot->Speed(); }
   Vector6d JointPositions() const override { return w_->robot->JointPositions(); }
   Vector6d JointVelocities() const override { return w_->robot->JointVelocities(); }
+
+  // The world (plant/world.h): the MuJoCo model and data, which the perturbations edit.
+  const Eigen::Isometry3d& world_T_target() const override { return w_->world_T_target; }
   double time() const override { return w_->d()->time; }
   void Reset() override {
     mj_copyModel(w_->m(), built_.get());
@@ -104,7 +112,6 @@ class MujocoPlant : public ServoPlant {
     mj_resetData(w_->m(), w_->d());
     mj_forward(w_->m(), w_->d());
   }
-
   std::unique_ptr<PerturbationEngine> MakePerturbations(const Scenario& s) override {
     return MakePerturbationEngine(s.perturbations, PerturbationContextOf(s), &w_->perturbed);
   }
@@ -112,10 +119,6 @@ class MujocoPlant : public ServoPlant {
   void ApplyWorldPerturbations(PerturbationEngine& e) override {
     e.ApplyWorld(&w_->perturbed, w_->d()->time);
   }
-
-  bool HasOverview() const override { return overview_ >= 0; }
-  RgbImage RenderOverview() override { return w_->renderer->RenderRgb(w_->d(), overview_); }
-  std::string RendererDescription() const override { return w_->renderer->gl().description(); }
 
  private:
   std::unique_ptr<ServoWorld> w_;

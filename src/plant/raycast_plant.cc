@@ -35,13 +35,8 @@ class RaycastPlant : public ServoPlant {
     raster_opt_.threads = s.camera.threads;
   }
 
+  // The camera (plant/camera.h): the plane ray-cast on the CPU.
   const Intrinsics& intrinsics() const override { return k_; }
-  const Eigen::Isometry3d& world_T_target() const override { return world_T_target_; }
-  Eigen::Isometry3d CameraPose() const override { return world_T_camera_; }
-  void PlaceCamera(const Eigen::Isometry3d& world_T_camera) override {
-    world_T_camera_ = world_T_camera;
-    speed_ = 0;
-  }
   GrayImage RenderGray() override {
     if (reference_) return WarpPlane(texture_, texture_width_, TargetInCamera(), k_, opt_);
     GrayImage image;
@@ -71,6 +66,21 @@ class RaycastPlant : public ServoPlant {
     }
     return rgb;
   }
+  std::string RendererDescription() const override {
+    const std::string n = std::to_string(raster_opt_.supersample);
+    if (reference_) return "ray-cast plane (core/plane_warp, " + n + " x " + n + " sub-samples; no GL)";
+    return "ray-cast plane (core/plane_raster, " + std::string(SimdPathName(ActiveSimdPath())) +
+           ", " + n + " x " + n + " sub-samples, trilinear mipmaps, " +
+           std::to_string(raster_opt_.threads) + (raster_opt_.threads == 1 ? " thread" : " threads") +
+           "; no GL)";
+  }
+
+  // The carrier (plant/carrier.h): the free camera, moved exactly by the twist.
+  Eigen::Isometry3d CameraPose() const override { return world_T_camera_; }
+  void PlaceCamera(const Eigen::Isometry3d& world_T_camera) override {
+    world_T_camera_ = world_T_camera;
+    speed_ = 0;
+  }
   FrameMotion Move(const Vector6d& v_c, double dt) override {
     const Eigen::Isometry3d T0 = world_T_camera_;
     const Vector6d v = SaturateTwist(v_c, max_linear_, max_angular_);
@@ -86,6 +96,9 @@ class RaycastPlant : public ServoPlant {
   double Speed() const override { return speed_; }
   Vector6d JointPositions() const override { return Vector6d::Constant(NAN); }
   Vector6d JointVelocities() const override { return Vector6d::Constant(NAN); }
+
+  // The world (plant/world.h): the target alone; no MuJoCo world for the perturbations.
+  const Eigen::Isometry3d& world_T_target() const override { return world_T_target_; }
   double time() const override { return time_; }
   void Reset() override {
     world_T_camera_ = Eigen::Isometry3d::Identity();
@@ -100,14 +113,6 @@ class RaycastPlant : public ServoPlant {
   }
   void ApplyTeachPerturbations(PerturbationEngine& e) override { e.ApplyTeach(nullptr); }
   void ApplyWorldPerturbations(PerturbationEngine& e) override { e.ApplyWorld(nullptr, time_); }
-  std::string RendererDescription() const override {
-    const std::string n = std::to_string(raster_opt_.supersample);
-    if (reference_) return "ray-cast plane (core/plane_warp, " + n + " x " + n + " sub-samples; no GL)";
-    return "ray-cast plane (core/plane_raster, " + std::string(SimdPathName(ActiveSimdPath())) +
-           ", " + n + " x " + n + " sub-samples, trilinear mipmaps, " +
-           std::to_string(raster_opt_.threads) + (raster_opt_.threads == 1 ? " thread" : " threads") +
-           "; no GL)";
-  }
 
  private:
   GrayImage texture_;

@@ -1,6 +1,7 @@
 #include "plant/servo_plant.h"
 
 #include "core/error.h"
+#include "robot/robot_model.h"
 
 namespace pmvs {
 
