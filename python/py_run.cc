@@ -5,8 +5,8 @@
 
 #include "core/error.h"
 #include "io/share_dir.h"
-#include "loop/interrupt.h"
 #include "loop/frame_observer.h"
+#include "loop/interrupt.h"
 #include "loop/servo_run.h"
 #include "plant/servo_plant.h"
 #include "py_args.h"

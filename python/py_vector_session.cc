@@ -16,8 +16,8 @@
 #include <thread>
 
 #include "campaign/pose_sampler.h"
-#include "plant/servo_plant.h"
 #include "loop/servo_session.h"
+#include "plant/servo_plant.h"
 #include "py_args.h"
 #include "py_common.h"
 #include "py_reset_options.h"

@@ -11,12 +11,10 @@
 
 #include "control/servo_law.h"
 #include "core/error.h"
-#include "plant/servo_plant.h"
 #include "loop/servo_run.h"
-#include "perturb/perturbation_engine.h"
-#include "perturb/perturbed_world.h"
-#include "robot/robot_model.h"
-#include "robot/scene_loader.h"
+#include "plant/mujoco_probe.h"
+#include "plant/servo_plant.h"
+#include "robot/robot_names.h"
 #include "scenario/scenario.h"
 #include "scenario/scenario_poses.h"
 
@@ -129,27 +127,12 @@ std::string RaycastHash() {
   return h.Hex();
 }
 
-Scene LoadSceneOnly(const Scenario& s, const std::string& robot_mjcf) {
-  SceneOptions so;
-  so.scene_path = s.scene;
-  so.texture_path = s.texture;
-  so.target_width = s.target.size_m;
-  so.target_pose = TargetWorldPose(s);
-  so.offwidth = s.camera.width;
-  so.offheight = s.camera.height;
-  so.robot_mjcf = robot_mjcf;
-  Scene scene = LoadScene(so);
-  scene.model->opt.timestep = s.physics.timestep;
-  return scene;
-}
-
-// A MuJoCo robot model moved by a fixed sequence of twists, without a renderer.
-std::string RobotHash(const RobotModelInfo& info) {
-  const Scenario s = LoadDefaultScenario({"robot.model=" + info.name});
-  Scene scene = LoadSceneOnly(s, info.mjcf);
-  std::unique_ptr<RobotModel> robot =
-      info.make(scene.model.get(), scene.data.get(), scene.site_id, s.robot, s.physics);
-  robot->Place(BodyToCvTarget(TargetWorldPose(s)) * InitialTargetPose(s).inverse());
+// A MuJoCo robot model moved by a fixed sequence of twists, without a renderer
+// (plant/mujoco_probe.h).
+std::string RobotHash(const std::string& model) {
+  const Scenario s = LoadDefaultScenario({"robot.model=" + model});
+  std::unique_ptr<PlantCarrier> robot = MakeMujocoCarrier(s);
+  robot->PlaceCamera(BodyToCvTarget(TargetWorldPose(s)) * InitialTargetPose(s).inverse());
   Hash h;
   for (int i = 0; i < 60; ++i) {
     Vector6d v;
@@ -168,8 +151,9 @@ std::string RobotHash(const RobotModelInfo& info) {
   return h.Hex();
 }
 
-// The world-side perturbations on the MuJoCo model, without a renderer: what they write into the
-// model and data (lights, material, occluder bodies, the texture) at teach time and over 3 s.
+// The world-side perturbations on the MuJoCo model (robot.model gantry), without a renderer: what
+// they write into the model and data (lights, material, occluder bodies, the texture) at teach
+// time and over 3 s (plant/mujoco_probe.h).
 std::string WorldPerturbationHash() {
   const Scenario s = LoadDefaultScenario(
       {"perturbations.teach_lighting=[{light: key, diffuse: 0.75}, {light: fill, diffuse: 1.3}]",
@@ -180,36 +164,12 @@ std::string WorldPerturbationHash() {
        "perturbations.occluders=[{shape: box, size: [0.03, 0.02, 0.01], path: [{t_s: 0, "
        "position_m: [-0.3, 0, 0.4]}, {t_s: 2, position_m: [0.3, 0.05, 0.4]}]}]",
        "perturbations.static_occlusion=[{rect_uv: [0.1, 0.1, 0.3, 0.4], gray: 40}]"});
-  Scene scene = LoadSceneOnly(s, "gantry.xml");
-  mjModel* m = scene.model.get();
-  mjData* d = scene.data.get();
-  PerturbedWorld world;
-  world.m = m;
-  world.d = d;
-  std::unique_ptr<PerturbationEngine> e =
-      MakePerturbationEngine(s.perturbations, PerturbationContextOf(s), &world);
+  std::vector<double> times;
+  for (int i = 0; i <= 30; ++i) times.push_back(0.1 * i);
   Hash h;
-  auto add_state = [&] {
-    for (int i = 0; i < 3 * m->nlight; ++i) {
-      h.Add(m->light_diffuse[i]);
-      h.Add(m->light_ambient[i]);
-      h.Add(m->light_specular[i]);
-      h.Add(d->light_xdir[i]);
-      h.Add(d->light_xpos[i]);
-    }
-    for (int i = 0; i < 3 * m->nmocap; ++i) h.Add(d->mocap_pos[i]);
-    for (int i = 0; i < m->nmat; ++i) h.Add(m->mat_specular[i]), h.Add(m->mat_shininess[i]);
-    std::uint64_t texture = 0;
-    for (int i = 0; i < m->ntexdata; ++i) texture = texture * 31 + m->tex_rgb[i];
-    h.Add(std::to_string(texture));
-  };
-  e->ApplyTeach(&world);
-  mj_forward(m, d);
-  add_state();
-  for (int i = 0; i <= 30; ++i) {
-    e->ApplyWorld(&world, 0.1 * i);
-    mj_forward(m, d);
-    add_state();
+  for (const WorldPerturbationState& state : TraceWorldPerturbations(s, times)) {
+    for (double x : state.values) h.Add(x);
+    h.Add(std::to_string(state.texture));
   }
   return h.Hex();
 }
@@ -230,8 +190,8 @@ nlohmann::json BehaviourFingerprint() {
        "hand_eye_rotation_deg: [0.5, 0, 0.5]}",
        "perturbations.robot={control_rate_hz: 15}", "servo.moments.black_level=6"},
       tmp.path + "/sensor");
-  for (const RobotModelInfo& robot : RobotModelRegistry()) {
-    entries["robot:" + robot.name] = RobotHash(robot);
+  for (const std::string& model : RobotModelNames()) {
+    if (model != kRaycastModel) entries["robot:" + model] = RobotHash(model);
   }
   entries["robot:raycast"] = RaycastHash();
   entries["world"] = WorldPerturbationHash();

@@ -20,9 +20,9 @@
 #include "loop/failure_cause.h"
 #include "loop/interrupt.h"
 #include "loop/run_recorder.h"
-#include "plant/servo_plant.h"
 #include "loop/stop_policy.h"
 #include "perturb/perturbation_engine.h"
+#include "plant/servo_plant.h"
 #include "scenario/scenario_poses.h"
 #include "schema/fields.h"
 

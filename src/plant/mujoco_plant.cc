@@ -22,8 +22,7 @@ void ServoWorld::PlaceCamera(const Eigen::Isometry3d& world_T_camera) {
   robot->Place(world_T_camera);
 }
 
-std::unique_ptr<ServoWorld> CreateServoWorld(const Scenario& s) {
-  auto w = std::make_unique<ServoWorld>();
+SceneOptions SceneOptionsOf(const Scenario& s) {
   SceneOptions so;
   so.scene_path = s.scene;
   so.texture_path = s.texture;
@@ -31,11 +30,17 @@ std::unique_ptr<ServoWorld> CreateServoWorld(const Scenario& s) {
   so.target_shape = s.target.shape;
   // target.pose is the physical body's pose (its face up by default: z out of the face).
   so.target_pose = TargetWorldPose(s);
-  so.msaa = s.camera.msaa;
   so.offwidth = s.camera.width;
   so.offheight = s.camera.height;
+  so.robot_mjcf = FindRobotModel(s.robot.model).mjcf;
+  return so;
+}
+
+std::unique_ptr<ServoWorld> CreateServoWorld(const Scenario& s) {
+  auto w = std::make_unique<ServoWorld>();
+  SceneOptions so = SceneOptionsOf(s);
+  so.msaa = s.camera.msaa;
   const RobotModelInfo& robot = FindRobotModel(s.robot.model);
-  so.robot_mjcf = robot.mjcf;
   w->scene = LoadScene(so);
   mjModel* m = w->m();
   m->cam_fovy[w->scene.camera_id] = s.camera.fovy_deg;

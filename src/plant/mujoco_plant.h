@@ -39,6 +39,10 @@ struct ServoWorld {
   void PlaceCamera(const Eigen::Isometry3d& world_T_camera);
 };
 
+// The scene's loading options of a scenario: scene, texture, target size, shape and pose, the
+// largest render size, robot.model's MJCF (no MSAA: CreateServoWorld sets camera.msaa).
+SceneOptions SceneOptionsOf(const Scenario& s);
+
 // Loads the scene with the scenario's robot model, texture, target size and pose, sets the
 // camera's fovy and the physics timestep, makes the robot model and starts the renderer. Throws
 // InputError or SetupError.

@@ -13,8 +13,8 @@
 
 #include "core/plane_warp.h"
 #include "io/png_codec.h"
-#include "plant/servo_plant.h"
 #include "loop/servo_run.h"
+#include "plant/servo_plant.h"
 #include "run_support.h"
 #include "scenario/scenario.h"
 #include "scenario/scenario_poses.h"

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "plant/mujoco_plant.h"
 #include "perturb/perturbation_engine.h"
+#include "plant/mujoco_plant.h"
 #include "run_support.h"
 #include "scenario/scenario.h"
 #include "test_support.h"

@@ -17,11 +17,11 @@
 
 #include "core/error.h"
 #include "loop/servo_run.h"
-#include "plant/mujoco_plant.h"
 #include "perturb/perturbation_engine.h"
+#include "plant/mujoco_plant.h"
+#include "run_support.h"
 #include "scenario/scenario.h"
 #include "scenario/scenario_poses.h"
-#include "run_support.h"
 #include "test_support.h"
 
 namespace pmvs {

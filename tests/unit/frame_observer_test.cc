@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "loop/frame_observer.h"
-#include "plant/servo_plant.h"
 #include "loop/servo_run.h"
+#include "plant/servo_plant.h"
 #include "scenario/scenario.h"
 #include "scenario/scenario_poses.h"
 

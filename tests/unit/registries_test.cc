@@ -12,11 +12,11 @@
 #include <vector>
 
 #include "control/servo_law.h"
-#include "features/feature.h"
 #include "core/error.h"
+#include "features/feature.h"
 #include "loop/run_status.h"
-#include "plant/servo_plant.h"
 #include "perturb/perturbations.h"
+#include "plant/servo_plant.h"
 #include "robot/robot_model.h"
 #include "scenario/scenario.h"
 #include "schema_support.h"
