@@ -101,6 +101,18 @@ add_test(NAME moments.kernel_symbols
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/unit/kernel_symbols_test.sh $<TARGET_FILE:pmvs_math>)
 set_tests_properties(moments.kernel_symbols PROPERTIES LABELS "unit;math" SKIP_RETURN_CODE 77)
 
+# No file of src/loop reaches a MuJoCo header, directly or through another header
+# (docs/architecture.md, "The layers"): scripts/check-mujoco-free preprocesses each with the flags
+# of compile_commands.json. The second test holds the check to a plant header that does reach one.
+add_test(NAME loop_includes_no_mujoco
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check-mujoco-free ${PROJECT_BINARY_DIR})
+add_test(NAME loop_mujoco_check_finds_mujoco
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check-mujoco-free ${PROJECT_BINARY_DIR}
+    ${PROJECT_SOURCE_DIR}/src/plant/mujoco_plant.h)
+set_tests_properties(loop_mujoco_check_finds_mujoco PROPERTIES
+  PASS_REGULAR_EXPRESSION "src/plant/mujoco_plant.h: reaches [^ ]*mujoco/mujoco.h through")
+set_tests_properties(loop_includes_no_mujoco loop_mujoco_check_finds_mujoco PROPERTIES LABELS "unit")
+
 # tests/python: pytest tests of the report code (scripts/pmvs_report, scripts/campaign_plot.py)
 # with Debian's python3-pytest; and docs/results.md, regenerated from the committed results files
 # by scripts/results, must equal the committed one. Labels "unit;python".
