@@ -41,12 +41,12 @@ class ServoSession {
   // final images and summary.json. Once; later calls return the same result.
   const RunResult& Finish();
   // Finishes this run and starts another of `scenario` in the same world: the plant is reset
-  // (ServoPlant::Reset: the MuJoCo model as built, mj_resetData, the same GL context), then
-  // prepare, teach and observe frame 0 as the constructor does, so the run is the one a new
-  // session of `scenario` would make, bit for bit. The desired view is rendered again only when
-  // the desired pose or a world-side perturbation changed; the law is made anew and taught. The
-  // world's keys (scene, texture, camera, target, robot, physics) must not change: InputError.
-  // After a throw this ServoSession has no run and must not be used.
+  // (PlantWorld::Reset, plant/world.h: the MuJoCo model as built, mj_resetData, the same GL
+  // context), then prepare, teach and observe frame 0 as the constructor does, so the run is the
+  // one a new session of `scenario` would make, bit for bit. The desired view is rendered again
+  // only when the desired pose or a world-side perturbation changed; the law is made anew and
+  // taught. The world's keys (scene, texture, camera, target, robot, physics) must not change:
+  // InputError. After a throw this ServoSession has no run and must not be used.
   void Reset(const Scenario& scenario, const RunOptions& options);
 
   // The observed frame: its index, the law's input image (gray 0..255, after the sensor), the
