@@ -99,6 +99,7 @@ TEST(LawsRaycastStatus, WorldPerturbationsAreRefusedAndSensorOnesRun) {
       {"perturbations.teach_lighting", "[{light: key, diffuse: 0.75}]"},
       {"perturbations.material", "{specular: 0.5, shininess: 0.3}"},
       {"perturbations.static_occlusion", "[{rect_uv: [0.1, 0.1, 0.3, 0.4], gray: 40}]"},
+      {"perturbations.robot.joint_velocity_saturation", "0.05"},
   };
   for (const auto& [key, value] : world) {
     try {
