@@ -5,10 +5,10 @@
 
 #include "core/error.h"
 #include "io/share_dir.h"
-#include "loop/interrupt.h"
 #include "loop/frame_observer.h"
+#include "loop/interrupt.h"
 #include "loop/servo_run.h"
-#include "loop/servo_plant.h"
+#include "plant/servo_plant.h"
 #include "py_args.h"
 #include "py_common.h"
 #include "robot/mujoco_handlers.h"

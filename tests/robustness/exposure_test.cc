@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "loop/mujoco_plant.h"
 #include "perturb/perturbation_engine.h"
+#include "plant/mujoco_plant.h"
 #include "run_support.h"
 #include "scenario/scenario.h"
 #include "test_support.h"
@@ -23,7 +23,7 @@ Scenario Baseline(std::vector<std::string> sets) {
 
 std::unique_ptr<PerturbationEngine> Engine(const Scenario& s, std::unique_ptr<ServoWorld>* world) {
   *world = CreateServoWorld(s);
-  return MakePerturbationEngine(s.perturbations, PerturbationContextOf(s), (*world)->m());
+  return MakePerturbationEngine(s.perturbations, PerturbationContextOf(s), &(*world)->perturbed);
 }
 
 TEST(Exposure, ImageBecomesGainTimesIPlusOffsetBeforeTheSensor) {

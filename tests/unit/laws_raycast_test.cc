@@ -1,5 +1,5 @@
 // Every registered servo law through the real servo loop (RunServo: teach, frames, stop policy,
-// recorder, summary) on the ray-cast plant (robot.model: raycast, loop/raycast_plant.h), so
+// recorder, summary) on the ray-cast plant (robot.model: raycast, plant/raycast_plant.h), so
 // without MuJoCo rendering or GL: it converges from a small displacement, and the law-side stop
 // statuses come out of the same loop. The target is the shipped natural texture, 0.4 m wide, at
 // Z* = 0.8 m turned 10 deg about the optical axis, seen at 160 x 120.
@@ -99,6 +99,7 @@ TEST(LawsRaycastStatus, WorldPerturbationsAreRefusedAndSensorOnesRun) {
       {"perturbations.teach_lighting", "[{light: key, diffuse: 0.75}]"},
       {"perturbations.material", "{specular: 0.5, shininess: 0.3}"},
       {"perturbations.static_occlusion", "[{rect_uv: [0.1, 0.1, 0.3, 0.4], gray: 40}]"},
+      {"perturbations.robot.joint_velocity_saturation", "0.05"},
   };
   for (const auto& [key, value] : world) {
     try {

@@ -1,4 +1,4 @@
-#include "loop/mujoco_plant.h"
+#include "plant/mujoco_plant.h"
 
 #include <cmath>
 #include <set>
@@ -22,8 +22,7 @@ void ServoWorld::PlaceCamera(const Eigen::Isometry3d& world_T_camera) {
   robot->Place(world_T_camera);
 }
 
-std::unique_ptr<ServoWorld> CreateServoWorld(const Scenario& s) {
-  auto w = std::make_unique<ServoWorld>();
+SceneOptions SceneOptionsOf(const Scenario& s) {
   SceneOptions so;
   so.scene_path = s.scene;
   so.texture_path = s.texture;
@@ -31,11 +30,17 @@ std::unique_ptr<ServoWorld> CreateServoWorld(const Scenario& s) {
   so.target_shape = s.target.shape;
   // target.pose is the physical body's pose (its face up by default: z out of the face).
   so.target_pose = TargetWorldPose(s);
-  so.msaa = s.camera.msaa;
   so.offwidth = s.camera.width;
   so.offheight = s.camera.height;
+  so.robot_mjcf = FindRobotModel(s.robot.model).mjcf;
+  return so;
+}
+
+std::unique_ptr<ServoWorld> CreateServoWorld(const Scenario& s) {
+  auto w = std::make_unique<ServoWorld>();
+  SceneOptions so = SceneOptionsOf(s);
+  so.msaa = s.camera.msaa;
   const RobotModelInfo& robot = FindRobotModel(s.robot.model);
-  so.robot_mjcf = robot.mjcf;
   w->scene = LoadScene(so);
   mjModel* m = w->m();
   m->cam_fovy[w->scene.camera_id] = s.camera.fovy_deg;
@@ -56,6 +61,10 @@ std::unique_ptr<ServoWorld> CreateServoWorld(const Scenario& s) {
     throw;
   }
   w->k = w->renderer->intrinsics(w->scene.camera_id);
+  w->perturbed.m = m;
+  w->perturbed.d = w->d();
+  Renderer* renderer = w->renderer.get();
+  w->perturbed.upload = [renderer](int id) { renderer->UploadTexture(id); };
   mj_forward(m, w->d());
   return w;
 }
@@ -68,23 +77,38 @@ class MujocoPlant : public ServoPlant {
   // copies it back.
   MujocoPlant(const Scenario& s) : w_(CreateServoWorld(s)), built_(mj_copyModel(nullptr, w_->m())) {
     overview_ = mj_name2id(w_->m(), mjOBJ_CAMERA, "overview");
+    // The texture uploads of the perturbations, remembered for Reset.
+    Renderer* renderer = w_->renderer.get();
+    std::set<int>* edited = &edited_textures_;
+    w_->perturbed.upload = [renderer, edited](int id) {
+      renderer->UploadTexture(id);
+      edited->insert(id);
+    };
   }
 
+  // The camera (plant/camera.h): MuJoCo's renderer.
   const Intrinsics& intrinsics() const override { return w_->k; }
-  const Eigen::Isometry3d& world_T_target() const override { return w_->world_T_target; }
+  GrayImage RenderGray() override { return w_->RenderGray(); }
+  RgbImage RenderRgb() override { return w_->renderer->RenderRgb(w_->d(), w_->scene.camera_id); }
+  void RenderGrayDepth(GrayImage* gray, DepthImage* depth) override {
+    w_->renderer->RenderGrayDepth(w_->d(), w_->scene.camera_id, gray, depth);
+  }
+  bool HasOverview() const override { return overview_ >= 0; }
+  RgbImage RenderOverview() override { return w_->renderer->RenderRgb(w_->d(), overview_); }
+  std::string RendererDescription() const override { return w_->renderer->gl().description(); }
+
+  // The carrier (plant/carrier.h): the robot model of robot.model.
   Eigen::Isometry3d CameraPose() const override { return w_->CameraPose(); }
   void PlaceCamera(const Eigen::Isometry3d& world_T_camera) override {
     w_->PlaceCamera(world_T_camera);
   }
-  GrayImage RenderGray() override { return w_->RenderGray(); }
-  void RenderGrayDepth(GrayImage* gray, DepthImage* depth) override {
-    w_->renderer->RenderGrayDepth(w_->d(), w_->scene.camera_id, gray, depth);
-  }
-  RgbImage RenderRgb() override { return w_->renderer->RenderRgb(w_->d(), w_->scene.camera_id); }
   FrameMotion Move(const Vector6d& v_c, double dt) override { return w_->robot->Move(v_c, dt); }
   double Speed() const override { return w_->robot->Speed(); }
   Vector6d JointPositions() const override { return w_->robot->JointPositions(); }
   Vector6d JointVelocities() const override { return w_->robot->JointVelocities(); }
+
+  // The world (plant/world.h): the MuJoCo model and data, which the perturbations edit.
+  const Eigen::Isometry3d& world_T_target() const override { return w_->world_T_target; }
   double time() const override { return w_->d()->time; }
   void Reset() override {
     mj_copyModel(w_->m(), built_.get());
@@ -93,25 +117,13 @@ class MujocoPlant : public ServoPlant {
     mj_resetData(w_->m(), w_->d());
     mj_forward(w_->m(), w_->d());
   }
-
   std::unique_ptr<PerturbationEngine> MakePerturbations(const Scenario& s) override {
-    std::unique_ptr<PerturbationEngine> e = MakePerturbationEngine(s.perturbations, PerturbationContextOf(s), w_->m());
-    Renderer* renderer = w_->renderer.get();
-    std::set<int>* edited = &edited_textures_;
-    e->set_texture_uploader([renderer, edited](int id) {
-      renderer->UploadTexture(id);
-      edited->insert(id);
-    });
-    return e;
+    return MakePerturbationEngine(s.perturbations, PerturbationContextOf(s), &w_->perturbed);
   }
-  void ApplyTeachPerturbations(PerturbationEngine& e) override { e.ApplyTeach(w_->m(), w_->d()); }
+  void ApplyTeachPerturbations(PerturbationEngine& e) override { e.ApplyTeach(&w_->perturbed); }
   void ApplyWorldPerturbations(PerturbationEngine& e) override {
-    e.ApplyWorld(w_->m(), w_->d(), w_->d()->time);
+    e.ApplyWorld(&w_->perturbed, w_->d()->time);
   }
-
-  bool HasOverview() const override { return overview_ >= 0; }
-  RgbImage RenderOverview() override { return w_->renderer->RenderRgb(w_->d(), overview_); }
-  std::string RendererDescription() const override { return w_->renderer->gl().description(); }
 
  private:
   std::unique_ptr<ServoWorld> w_;
