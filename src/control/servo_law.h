@@ -1,7 +1,7 @@
 // The servo-law plugin interface. A law is taught the desired image, then turns each camera image
 // into a camera twist v_c (CV camera frame, docs/domain.md, "Frames"). Laws are listed in
 // control/law_list.inc; adding one is one file, one line there and one test. The run loop hands
-// each twist to the robot model (robot/robot_model.h, Move): the MuJoCo robots map it to joint
+// each twist to the plant's carrier (plant/carrier.h, Move): the MuJoCo robots map it to joint
 // velocities at every physics step through mjcb_control (robot/control_callback.h), the ray-cast
 // plant moves the camera by it exactly.
 #pragma once
@@ -31,7 +31,7 @@ struct ServoFrame {
   // "current" interaction matrix uses it with servo.depth: plane, and summary.json labels such
   // runs as using it.
   std::optional<Plane> true_plane;
-  // The frame's metric depth (loop/servo_plant.h, RenderGrayDepth), when the law asked for it
+  // The frame's metric depth (plant/camera.h, RenderGrayDepth), when the law asked for it
   // (ServoLaw::DepthNeeded: per_frame); else null.
   const DepthImage* depth = nullptr;
 };

@@ -179,7 +179,7 @@ void Renderer::RenderGrayDepth(const mjData* d, int camera_id, GrayImage* gray, 
   // OpenGL depth buffer d in [0,1] -> eye depth: z = 2 n f / (f + n - (2 d - 1)(f - n)), written
   // z = n f / (f (1 - d) + n d): 1 - d is exact in float for d >= 1/2, so the far range, where d
   // nears 1, loses nothing to cancellation. d = 1, the cleared far plane, is no return: 0
-  // (servo_plant.h, RenderGrayDepth).
+  // (plant/camera.h, RenderGrayDepth).
   const float n = static_cast<float>(model_->vis.map.znear * model_->stat.extent);
   const float f = static_cast<float>(model_->vis.map.zfar * model_->stat.extent);
   const float nf = n * f;
