@@ -1,4 +1,4 @@
-"""The README's recipe ("Adding a feature, a law, a perturbation, a robot model, a plant or a command"),
+"""The README's recipe ("Adding a feature, a law, a depth model, a perturbation, a robot model, a plant or a command"),
 checked for every registered part: each registry line names its file, and the files, rows and
 sections that the recipe lists exist. A missing one fails with its name."""
 import os
@@ -107,6 +107,27 @@ def recipe_problems(root, exists=None):
             problems.append(f"scenarios/README.md: robot model {name} not in the `robot.model` row")
         if f"`{name}`" not in robots:
             problems.append(f"docs/robot_models.md: no section on robot model {name}")
+
+    direct = read(root, "docs/direct_laws.md")
+    for args, comment in entries(root, "src/features/dense_feature_list.inc", "PMVS_DENSE_FEATURE"):
+        if args is None:
+            problems.append(f"src/features/dense_feature_list.inc: no file comment on {comment!r}")
+            continue
+        name, fn = args[0], args[1]
+        need_text(f"src/features/{comment}", f"DenseFeatureValue {fn}(", f"dense feature {name}")
+        if f"`{name}`" not in direct:
+            problems.append(f"docs/direct_laws.md: dense feature {name} not named")
+
+    depth_row = table_row(scen, "depth")
+    for args, comment in entries(root, "src/control/depth_list.inc", "PMVS_DEPTH"):
+        if args is None:
+            problems.append(f"src/control/depth_list.inc: no file comment on {comment!r}")
+            continue
+        name = args[0]
+        for fn in set(args[1:3]):
+            need_text(f"src/control/{comment}", f"InverseDepth {fn}(", f"depth model {name}")
+        if f"`{name}`" not in depth_row:
+            problems.append(f"scenarios/README.md: depth model {name} not in the `depth` row")
 
     arch = read(root, "docs/architecture.md")
     for args, comment in entries(root, "src/plant/plant_list.inc", "PMVS_PLANT"):
