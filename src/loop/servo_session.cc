@@ -40,12 +40,6 @@ bool TouchesBorder(const GrayImage& I, int margin, float threshold = 2.0f) {
          (w == 0 || h == 0);
 }
 
-// Distance of the optical centre to the target plane, positive on the textured side. The CV
-// target frame has z into the target (scenario_poses.h), so the camera sits at negative z.
-double PlaneDistance(const Eigen::Isometry3d& camera_T_target) {
-  return -camera_T_target.inverse().translation().z();
-}
-
 // One process per output folder (io/output_lock.h), taken before anything in it is touched;
 // none when nothing is written (RunOptions::write_files).
 std::unique_ptr<OutputLock> LockOutput(const std::string& dir, const RunOptions& o) {
@@ -206,7 +200,7 @@ void Observe(State& r, int it) {
   facts.interrupted = InterruptRequested();
   facts.border_touch = rec.border_touch;
   facts.joint_limit = rec.joint_limit;
-  facts.plane_distance_m = PlaneDistance(c_T_t);
+  facts.plane_distance_m = r.world.SurfaceDistance(c_T_t);
   facts.camera_pose = r.carrier.CameraPose();
   r.verdict = r.stop.Check(facts);
   if (r.verdict) r.cmd.v.setZero();

@@ -75,7 +75,8 @@ class MujocoPlant : public ServoPlant {
  public:
   // The model as built (scene, camera, robot model), before any perturbation edits it: Reset
   // copies it back.
-  MujocoPlant(const Scenario& s) : w_(CreateServoWorld(s)), built_(mj_copyModel(nullptr, w_->m())) {
+  MujocoPlant(const Scenario& s)
+      : w_(CreateServoWorld(s)), built_(mj_copyModel(nullptr, w_->m())), shape_(s.target.shape) {
     overview_ = mj_name2id(w_->m(), mjOBJ_CAMERA, "overview");
     // The texture uploads of the perturbations, remembered for Reset.
     Renderer* renderer = w_->renderer.get();
@@ -109,6 +110,12 @@ class MujocoPlant : public ServoPlant {
 
   // The world (plant/world.h): the MuJoCo model and data, which the perturbations edit.
   const Eigen::Isometry3d& world_T_target() const override { return w_->world_T_target; }
+  double SurfaceDistance(const Eigen::Isometry3d& camera_T_target) const override {
+    if (shape_.kind == TargetShapeKind::kPlane) return ServoPlant::SurfaceDistance(camera_T_target);
+    const Eigen::Vector3d o = camera_T_target.inverse().translation();  // CV target frame
+    return SurfaceOffset(shape_, w_->scene.target_width, w_->scene.target_height,
+                         Eigen::Vector3d(o.x(), -o.y(), -o.z()));  // in the body frame
+  }
   double time() const override { return w_->d()->time; }
   void Reset() override {
     mj_copyModel(w_->m(), built_.get());
@@ -128,6 +135,7 @@ class MujocoPlant : public ServoPlant {
  private:
   std::unique_ptr<ServoWorld> w_;
   ModelPtr built_;
+  TargetShape shape_;  // target.shape
   std::set<int> edited_textures_;  // textures a perturbation changed since the last reset
   int overview_ = -1;
 };

@@ -17,6 +17,13 @@ class PlantWorld {
   // world_T_target, the CV target frame (scenarios/README.md: x along the texture's columns, y
   // down its rows, z into the target).
   virtual const Eigen::Isometry3d& world_T_target() const = 0;
+  // The distance (metres, positive on the textured side) of the optical centre from the target's
+  // surface, given the camera's pose camera_T_target: the stop rule plane_crossed reads it. The
+  // plane's by default; a plant with target.shape the surface's (robot/target_surface.h).
+  virtual double SurfaceDistance(const Eigen::Isometry3d& camera_T_target) const {
+    // The CV target frame has z into the target, so the camera sits at negative z.
+    return -camera_T_target.inverse().translation().z();
+  }
   // Simulated time, seconds.
   virtual double time() const = 0;
   // Back to the state construction left, for the next run in the same world

@@ -74,6 +74,26 @@ TEST(TargetShapes, EveryShapesDepthLiesOnItsSurface) {
   }
 }
 
+// plane_crossed reads the optical centre's distance from the surface (PlantWorld::SurfaceDistance):
+// above the relief's bump at (w/4, h/4), 0.8 m from the base plane, it is 0.8 m - A; the plane's
+// is the base plane's.
+TEST(TargetShapes, TheStopRuleMeasuresTheDistanceFromTheSurface) {
+  for (const char* kind : {"plane", "relief"}) {
+    const Scenario sc = LoadDefaultScenario({"camera.width=160", "camera.height=120",
+                                             "texture=textures/natural.png", "robot.model=free_camera",
+                                             std::string("target.shape.kind=") + kind,
+                                             "target.shape.amplitude_m=0.04"});
+    std::unique_ptr<ServoPlant> p = MakeServoPlant(sc);
+    // Camera frame = CV target frame moved back along -z (towards the camera side) and over the
+    // bump: body (0.1, 0.1) is CV (0.1, -0.1).
+    Eigen::Isometry3d c_T_o = Eigen::Isometry3d::Identity();
+    c_T_o.translation() = Eigen::Vector3d(-0.1, 0.1, 0.8);
+    const double d = p->SurfaceDistance(c_T_o);
+    std::printf("[shape] %s: distance %.6f m\n", kind, d);
+    EXPECT_NEAR(d, std::string(kind) == "plane" ? 0.8 : 0.76, 1e-9) << kind;
+  }
+}
+
 TEST(TargetShapes, TheRaycastPlantRefusesAShapeOtherThanThePlane) {
   const Scenario sc =
       LoadDefaultScenario({"robot.model=raycast", "target.shape.kind=relief"});
