@@ -1,6 +1,8 @@
-// The depth sensor: the range limits (no return, 0, outside [min_range_m, max_range_m]), noise of
-// sigma = noise_z2 Z^2 on each return (seeded std::mt19937_64: a seed gives bit-identical maps),
-// quantisation of Z, then a latency queue of k frames. Pixels without a return stay 0.
+// The depth sensor, in this order: the range limits (no return, 0, outside [min_range_m,
+// max_range_m]), no return at depth edges (edge_jump_m), the misregistration (rotation_deg and
+// shift_px, nearest pixel), noise of sigma = noise_z2 Z^2 on each return (seeded std::mt19937_64:
+// a seed gives bit-identical maps), quantisation of Z, then a latency queue of k frames. Pixels
+// without a return stay 0.
 #include <cmath>
 #include <deque>
 #include <random>
@@ -15,7 +17,45 @@ namespace {
 class DepthSensor : public Perturbation {
  public:
   explicit DepthSensor(const DepthSensorPerturbation& p) : p_(p), rng_(p.seed) {}
+  // Both sides of a jump of more than edge_jump_m between 4-neighbours lose their return (a
+  // neighbour without a return counts as a jump).
+  void DropEdges(DepthImage* depth) const {
+    const DepthImage in = *depth;
+    const int H = static_cast<int>(in.rows()), W = static_cast<int>(in.cols());
+    const float jump = static_cast<float>(p_.edge_jump_m);
+    for (int v = 0; v < H; ++v)
+      for (int u = 0; u < W; ++u) {
+        const float z = in(v, u);
+        if (!(z > 0)) continue;
+        bool edge = false;
+        const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
+        for (int k = 0; k < 4 && !edge; ++k) {
+          const int uu = u + du[k], vv = v + dv[k];
+          if (uu < 0 || vv < 0 || uu >= W || vv >= H) continue;
+          const float n = in(vv, uu);
+          edge = !(n > 0) || std::abs(n - z) > jump;
+        }
+        if (edge) (*depth)(v, u) = 0;
+      }
+  }
+  // (u, v) <- the true map at R^-1 ((u, v) - c - shift) + c, nearest pixel, c the image centre.
+  void Misregister(DepthImage* depth) const {
+    const DepthImage in = *depth;
+    const int H = static_cast<int>(in.rows()), W = static_cast<int>(in.cols());
+    const double cu = 0.5 * (W - 1), cv = 0.5 * (H - 1), a = p_.rotation_deg * M_PI / 180;
+    const double c = std::cos(a), s = std::sin(a);
+    for (int v = 0; v < H; ++v)
+      for (int u = 0; u < W; ++u) {
+        const double x = u - cu - p_.shift_px[0], y = v - cv - p_.shift_px[1];
+        const int su = static_cast<int>(std::lround(c * x + s * y + cu));
+        const int sv = static_cast<int>(std::lround(-s * x + c * y + cv));
+        (*depth)(v, u) = su >= 0 && sv >= 0 && su < W && sv < H ? in(sv, su) : 0.0f;
+      }
+  }
+
   void ProcessDepth(DepthImage* depth, int) override {
+    if (p_.edge_jump_m > 0) DropEdges(depth);
+    if (p_.shift_px[0] != 0 || p_.shift_px[1] != 0 || p_.rotation_deg != 0) Misregister(depth);
     float* z = depth->data();
     std::normal_distribution<double> n(0.0, 1.0);
     const double q = p_.quantize_mm / 1000.0;
@@ -52,6 +92,9 @@ void DepthSensorFields(FieldVisitor& v, const std::string& name, DepthSensorPert
     m.Double("max_range_m", s.max_range_m, NonNegative());
     m.Int("latency_frames", s.latency_frames, 0, 1000);
     m.Int("seed", s.seed, 0, INT32_MAX);
+    m.Double("edge_jump_m", s.edge_jump_m, NonNegative());
+    m.Numbers("shift_px", s.shift_px, 2, AnyFinite(), false);
+    m.Double("rotation_deg", s.rotation_deg, AnyFinite());
     m.Check(s.max_range_m == 0 || s.max_range_m >= s.min_range_m, "max_range_m",
             "must be at least min_range_m (or 0 for no limit)");
   });
@@ -61,7 +104,8 @@ std::unique_ptr<Perturbation> MakeDepthSensor(const Perturbations& p, const Pert
                                               PerturbedWorld*) {
   const DepthSensorPerturbation& d = p.depth_sensor;
   if (d.noise_z2 == 0 && d.quantize_mm == 0 && d.min_range_m == 0 && d.max_range_m == 0 &&
-      d.latency_frames == 0) {
+      d.latency_frames == 0 && d.edge_jump_m == 0 && d.shift_px[0] == 0 && d.shift_px[1] == 0 &&
+      d.rotation_deg == 0) {
     return nullptr;
   }
   return std::make_unique<DepthSensor>(d);

@@ -12,6 +12,16 @@ struct DepthSensorPerturbation {
   double min_range_m = 0.0;  // no return nearer than this; 0 = none
   double max_range_m = 0.0;  // no return beyond this; 0 = none
   int latency_frames = 0;    // the law sees the depth this many frames late
+  // No return at a depth edge: a pixel whose depth differs from one of its 4 neighbours' by more
+  // than this many metres (both sides of the edge), as structured light and stereo lose them; 0 =
+  // off.
+  double edge_jump_m = 0.0;
+  // Misregistration of the depth map against the intensity image: the map a law sees at pixel
+  // (u, v) is the true one at the pixel that (u, v) comes from by a rotation of rotation_deg about
+  // the image centre, then a shift of (shift_px[0], shift_px[1]) pixels (nearest pixel; no return
+  // where that falls outside the image).
+  double shift_px[2] = {0.0, 0.0};
+  double rotation_deg = 0.0;
   std::uint64_t seed = 1;
 };
 

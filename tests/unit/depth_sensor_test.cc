@@ -1,6 +1,7 @@
 // perturbations.depth_sensor (perturb/depth_sensor.cc): the noise's sigma grows as Z^2, the range
 // limits leave no return (0), quantisation rounds to its step, latency delays by whole frames, a
-// seed repeats the maps bit for bit; and a law with servo.depth: current sees the perturbed depth
+// seed repeats the maps bit for bit; depth edges lose their returns and the misregistration moves
+// the map; and a law with servo.depth: current sees the perturbed depth
 // (its run differs from the clean one) and still arrives, on the ray-cast plant.
 #include <gtest/gtest.h>
 
@@ -56,6 +57,40 @@ TEST(DepthSensor, RangeQuantisationAndLatency) {
   DepthImage second = DepthImage::Constant(1, 5, 1.0f);
   e->ProcessDepth(&second, 1);
   EXPECT_EQ((second - first).abs().maxCoeff(), 0.0f);  // one frame late
+}
+
+// Both sides of a depth edge lose their return, and so does a pixel next to one without a return;
+// the misregistration moves the map by its shift and its rotation about the image centre.
+TEST(DepthSensor, EdgesAndMisregistration) {
+  DepthImage d(3, 6);
+  d << 0.8f, 0.8f, 0.8f, 1.0f, 1.0f, 1.0f,  //
+      0.8f, 0.8f, 0.8f, 1.0f, 1.0f, 1.0f,   //
+      0.8f, 0.8f, 0.81f, 1.0f, 1.0f, 0.0f;
+  auto e = Engine("{edge_jump_m: 0.05}");
+  DepthImage edges = d;
+  e->ProcessDepth(&edges, 0);
+  DepthImage want(3, 6);
+  want << 0.8f, 0.8f, 0.0f, 0.0f, 1.0f, 1.0f,  //
+      0.8f, 0.8f, 0.0f, 0.0f, 1.0f, 0.0f,      //
+      0.8f, 0.8f, 0.0f, 0.0f, 0.0f, 0.0f;
+  EXPECT_EQ((edges - want).abs().maxCoeff(), 0.0f) << edges;
+
+  DepthImage ramp(4, 5);
+  for (int v = 0; v < 4; ++v)
+    for (int u = 0; u < 5; ++u) ramp(v, u) = 1.0f + 0.1f * u + 0.01f * v;
+  auto shift = Engine("{shift_px: [2, 1]}");
+  DepthImage shifted = ramp;
+  shift->ProcessDepth(&shifted, 0);
+  for (int v = 0; v < 4; ++v)
+    for (int u = 0; u < 5; ++u) {
+      const float expect = u >= 2 && v >= 1 ? ramp(v - 1, u - 2) : 0.0f;
+      EXPECT_EQ(shifted(v, u), expect) << u << " " << v;
+    }
+  auto turn = Engine("{rotation_deg: 180}");
+  DepthImage turned = ramp;
+  turn->ProcessDepth(&turned, 0);
+  for (int v = 0; v < 4; ++v)
+    for (int u = 0; u < 5; ++u) EXPECT_EQ(turned(v, u), ramp(3 - v, 4 - u)) << u << " " << v;
 }
 
 TEST(DepthSensor, ALawWithTheFramesDepthSeesTheNoiseAndArrives) {
