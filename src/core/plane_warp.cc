@@ -3,9 +3,8 @@
 #include <cmath>
 
 namespace pmvs {
-namespace {
 
-float Bilinear(const GrayImage& t, double u, double v, float background) {
+float SampleBilinear(const GrayImage& t, double u, double v, float background) {
   const double fu = std::floor(u), fv = std::floor(v);
   const int u0 = static_cast<int>(fu), v0 = static_cast<int>(fv);
   const double a = u - fu, b = v - fv;
@@ -16,8 +15,6 @@ float Bilinear(const GrayImage& t, double u, double v, float background) {
   return static_cast<float>((1 - a) * (1 - b) * at(u0, v0) + a * (1 - b) * at(u0 + 1, v0) +
                             (1 - a) * b * at(u0, v0 + 1) + a * b * at(u0 + 1, v0 + 1));
 }
-
-}  // namespace
 
 Plane PlaneFromPose(const Eigen::Isometry3d& c_T_o) {
   const Eigen::Vector3d n = c_T_o.linear().col(2);
@@ -46,7 +43,7 @@ GrayImage WarpPlane(const GrayImage& texture, double texture_width_m,
             continue;
           }
           const Eigen::Vector3d P = Rt * (Eigen::Vector3d(x, y, 1) / zi - t);
-          sum += Bilinear(texture, P.x() / texel + 0.5 * texture.cols() - 0.5,
+          sum += SampleBilinear(texture, P.x() / texel + 0.5 * texture.cols() - 0.5,
                           P.y() / texel + 0.5 * texture.rows() - 0.5, opt.background);
         }
       }

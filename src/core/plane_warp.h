@@ -24,6 +24,10 @@ GrayImage WarpPlane(const GrayImage& texture, double texture_width_m,
                     const Eigen::Isometry3d& c_T_o, const Intrinsics& k,
                     const PlaneWarpOptions& opt);
 
+// The texture's bilinear sample at (u, v), in texels (column, row; (0, 0) the first texel's
+// centre), `background` beyond its edges.
+float SampleBilinear(const GrayImage& t, double u, double v, float background);
+
 // The plane of the target (its z = 0) in the camera frame: 1/Z = A x + B y + C (eq. 11).
 Plane PlaneFromPose(const Eigen::Isometry3d& c_T_o);
 

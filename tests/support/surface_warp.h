@@ -14,6 +14,7 @@
 
 #include "core/image.h"
 #include "core/intrinsics.h"
+#include "core/plane_warp.h"
 #include "robot/target_surface.h"
 
 namespace pmvs::test {
@@ -84,17 +85,10 @@ inline GrayImage WarpSurface(const GrayImage& texture, double texture_width_m,
   const Eigen::Matrix3d D = Eigen::Vector3d(1, -1, -1).asDiagonal();
   const Eigen::Matrix3d M = D * c_T_o.linear().transpose();
   const Eigen::Vector3d b = -M * c_T_o.translation();
+  // The texel under the texture point (tx, ty) (y up, rows from the +y edge down).
   auto sample = [&](double tx, double ty) -> double {
-    const double u = tx / texel + 0.5 * texture.cols() - 0.5, v = -ty / texel + 0.5 * texture.rows() - 0.5;
-    const double fu = std::floor(u), fv = std::floor(v);
-    const int u0 = static_cast<int>(fu), v0 = static_cast<int>(fv);
-    const double p = u - fu, q = v - fv;
-    auto at = [&](int uu, int vv) -> double {
-      if (uu < 0 || vv < 0 || uu >= texture.cols() || vv >= texture.rows()) return 0;
-      return texture(vv, uu);
-    };
-    return (1 - p) * (1 - q) * at(u0, v0) + p * (1 - q) * at(u0 + 1, v0) +
-           (1 - p) * q * at(u0, v0 + 1) + p * q * at(u0 + 1, v0 + 1);
+    return SampleBilinear(texture, tx / texel + 0.5 * texture.cols() - 0.5,
+                          -ty / texel + 0.5 * texture.rows() - 0.5, 0.0f);
   };
   const int n = std::max(1, supersample);
   GrayImage out(height, width);
