@@ -22,6 +22,7 @@
 #include "features/orthogonal_moments.h"
 #include "moments/moment_jets.h"
 #include "moments/moments.h"
+#include "plane_depth.h"
 #include "test_support.h"
 
 namespace pmvs {
@@ -48,14 +49,6 @@ GrayImage Render(const Eigen::Isometry3d& c_T_o) {
   PlaneWarpOptions opt;
   opt.supersample = 3;
   return WarpPlane(tex, kTextureWidth, c_T_o, kK, opt);
-}
-
-// Z of the plane at every pixel centre, in float as a plant gives it.
-DepthImage PlaneDepth(const Plane& p, int W, int H) {
-  DepthImage Z(H, W);
-  for (int v = 0; v < H; ++v)
-    for (int u = 0; u < W; ++u) Z(v, u) = static_cast<float>(1 / p.InverseDepth(kK.x(u), kK.y(v)));
-  return Z;
 }
 
 Moments Of(const GrayImage& I, int order) {
@@ -86,7 +79,7 @@ TEST(DepthInteraction, DenseMomentsEqualEquation29OnThePlane) {
     const Moments m = Of(I, 4);
     const MomentJets closed = ComputeMomentJets(m, plane);  // eq. (29), order 3
     const MomentJets dense = DenseMomentJets(m, I, kK, plane, 1 / 255.0, 3);
-    const DepthImage Z = PlaneDepth(plane, I.cols(), I.rows());
+    const DepthImage Z = test::PlaneDepth(plane, kK, I.cols(), I.rows());
     const MomentJets from_map = DenseMomentJets(m, I, kK, InverseDepth(Z), 1 / 255.0, 3);
     const double e_plane = WorstRow(dense, closed), e_map = WorstRow(from_map, closed);
     std::printf("[depth] pose %d: dense moments against eq. (29): %.2e (plane's 1/Z), %.2e (float "
@@ -103,7 +96,7 @@ TEST(DepthInteraction, DenseMomentsPredictTheMomentsOfMovedRenders) {
   for (int i = 0; i < 3; ++i) {
     const GrayImage I = Render(kPoses[i]);
     const Moments m = Of(I, 3);
-    const DepthImage Z = PlaneDepth(PlaneFromPose(kPoses[i]), I.cols(), I.rows());
+    const DepthImage Z = test::PlaneDepth(PlaneFromPose(kPoses[i]), kK, I.cols(), I.rows());
     const MomentJets jets = DenseMomentJets(m, I, kK, InverseDepth(Z), 1 / 255.0, 3);
     double worst = 0;
     for (int k = 0; k < 6; ++k) {
@@ -127,7 +120,7 @@ TEST(DepthInteraction, ThePlanesDepthImageGivesThePlanesInteraction) {
   const Eigen::Isometry3d P = kPoses[1];
   const GrayImage I = Render(P);
   const Plane plane = PlaneFromPose(P);
-  const DepthImage Z = PlaneDepth(plane, I.cols(), I.rows());
+  const DepthImage Z = test::PlaneDepth(plane, kK, I.cols(), I.rows());
   const InverseDepth map(Z);
 
   const Eigen::MatrixXd Lp = ComputeLuminance(I, kK, plane, 10).L;

@@ -30,6 +30,8 @@
 #include "features/gaussian_mixture.h"
 #include "features/luminance.h"
 #include "features/orthogonal_moments.h"
+#include "fd_support.h"
+#include "plane_depth.h"
 #include "test_support.h"
 
 namespace pmvs {
@@ -71,15 +73,7 @@ GrayImage Render(const Eigen::Isometry3d& c_T_o) {
 // Worst |fd - L| / |column| over the six DOF, where value(pose) gives the features.
 template <class F>
 double WorstColumnError(const Eigen::Isometry3d& c_T_o, const Eigen::MatrixXd& L, F value) {
-  double worst = 0;
-  for (int k = 0; k < 6; ++k) {
-    Vector6d v = Vector6d::Zero();
-    v(k) = 1;
-    const Eigen::VectorXd fd =
-        (value(MoveCamera(c_T_o, v, kDt)) - value(MoveCamera(c_T_o, v, -kDt))) / (2 * kDt);
-    worst = std::max(worst, (fd - L.col(k)).cwiseAbs().maxCoeff() / L.col(k).norm());
-  }
-  return worst;
+  return test::WorstColumnError(test::FdColumns(c_T_o, kDt, value), L);
 }
 
 class MixtureFd : public ::testing::TestWithParam<std::tuple<int, double>> {};
@@ -177,14 +171,6 @@ INSTANTIATE_TEST_SUITE_P(
 
 // Every dense feature of dense_feature_list.inc (features/dense_feature.h) at its default
 // settings, with the plane's 1/Z and with the plane's depth image (servo.depth's maps).
-DepthImage PlaneDepth(const Plane& p, int W, int H) {
-  DepthImage Z(H, W);
-  for (int v = 0; v < H; ++v)
-    for (int u = 0; u < W; ++u) {
-      Z(v, u) = static_cast<float>(1 / p.InverseDepth((u - kK.cx) / kK.fx, (v - kK.cy) / kK.fy));
-    }
-  return Z;
-}
 
 class DenseFeatureFd
     : public ::testing::TestWithParam<std::tuple<std::string, int, bool>> {};
@@ -202,7 +188,7 @@ TEST_P(DenseFeatureFd, InteractionMatchesFiniteDifferences) {
   DenseSettings settings;
   settings.reference = &I;  // parameters placed at P, held for P +- v dt
   const Plane plane = PlaneFromPose(c.c_T_o);
-  const DepthImage Z = PlaneDepth(plane, I.cols(), I.rows());
+  const DepthImage Z = test::PlaneDepth(plane, kK, I.cols(), I.rows());
   const DenseFeatureValue f =
       info->fn(I, kK, map ? InverseDepth(Z) : InverseDepth(plane), settings);
   const double err = WorstColumnError(c.c_T_o, f.L, [&](const Eigen::Isometry3d& P) {

@@ -19,6 +19,7 @@
 #include "core/image.h"
 #include "io/image_io.h"
 #include "test_support.h"
+#include "error_of.h"
 
 namespace pmvs::decode_test {
 
@@ -127,15 +128,7 @@ inline GrayImage GrayFromOpenCv(const std::string& path) {
 }
 
 // The one-line InputError of ReadGrayImage / ReadTexturePng, or "" when it returns.
-template <typename F>
-std::string ErrorOf(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::ErrorOf;
 
 // ReadGrayImage(path) equals OpenCV's reading bit for bit, or both refuse the file (not allowed
 // when `valid`: then the comparison would hold nothing). Returns whether OpenCV decoded it.

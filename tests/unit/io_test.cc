@@ -16,6 +16,7 @@
 #include "io/image_io.h"
 #include "io/summary_json.h"
 #include "io/versions.h"
+#include "error_of.h"
 #include "test_support.h"
 
 namespace pmvs {
@@ -28,16 +29,7 @@ std::string ReadText(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-// The InputError message of f(), or "" when it does not throw one.
-template <typename F>
-std::string ErrorOf(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::ErrorOf;  // the InputError message of f(), or ""
 
 int FileCount(const std::string& dir) {
   int n = 0;

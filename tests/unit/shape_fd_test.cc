@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -24,6 +25,7 @@
 #include "features/dense_moment_jets.h"
 #include "features/feature.h"
 #include "moments/moments.h"
+#include "fd_support.h"
 #include "surface_warp.h"
 #include "test_support.h"
 
@@ -89,20 +91,6 @@ std::vector<std::pair<std::string, Feature>> Features(const GrayImage& at_P) {
   return out;
 }
 
-double WorstColumnError(const TargetShape& sh, const Eigen::Isometry3d& c_T_o,
-                        const Eigen::MatrixXd& L, const Feature& f) {
-  double worst = 0;
-  for (int k = 0; k < 6; ++k) {
-    Vector6d v = Vector6d::Zero();
-    v(k) = 1;
-    const Plane any{0, 0, 1};  // s does not depend on the depth
-    const Eigen::VectorXd fd = (f(Render(sh, MoveCamera(c_T_o, v, kDt)), any).s -
-                                f(Render(sh, MoveCamera(c_T_o, v, -kDt)), any).s) /
-                               (2 * kDt);
-    worst = std::max(worst, (fd - L.col(k)).cwiseAbs().maxCoeff() / L.col(k).norm());
-  }
-  return worst;
-}
 
 class ShapeFd : public ::testing::TestWithParam<std::tuple<std::string, int>> {};
 
@@ -114,9 +102,23 @@ TEST_P(ShapeFd, EachLawsFeatureWithTheDepthMapMatchesFiniteDifferences) {
   DepthImage Z;
   const GrayImage I = Render(sh, c_T_o, &Z);
   const Plane base = PlaneFromPose(c_T_o);
+  // The 12 moved renders, once for every feature, found again by their pose.
+  std::vector<std::pair<Eigen::Isometry3d, GrayImage>> moved;
+  test::FdColumns(c_T_o, kDt, [&](const Eigen::Isometry3d& P) {
+    moved.push_back({P, Render(sh, P)});
+    return Eigen::VectorXd();
+  });
+  auto image_at = [&](const Eigen::Isometry3d& P) -> const GrayImage& {
+    for (const auto& [pose, image] : moved)
+      if (pose.matrix() == P.matrix()) return image;
+    throw std::logic_error("no render at this pose");
+  };
+  const Plane any{0, 0, 1};  // s does not depend on the depth
   for (const auto& [name, f] : Features(I)) {
-    const double with_map = WorstColumnError(sh, c_T_o, f(I, InverseDepth(Z)).L, f);
-    const double with_plane = WorstColumnError(sh, c_T_o, f(I, InverseDepth(base)).L, f);
+    const Eigen::MatrixXd fd = test::FdColumns(
+        c_T_o, kDt, [&](const Eigen::Isometry3d& P) { return f(image_at(P), any).s; });
+    const double with_map = test::WorstColumnError(fd, f(I, InverseDepth(Z)).L);
+    const double with_plane = test::WorstColumnError(fd, f(I, InverseDepth(base)).L);
     std::printf("[shape fd] %-6s pose %d %-18s: depth map %.2e, base plane %.2e\n",
                 std::get<0>(GetParam()).c_str(), std::get<1>(GetParam()), name.c_str(), with_map,
                 with_plane);
