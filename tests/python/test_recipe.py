@@ -45,6 +45,14 @@ def recipe_problems(root, exists=None):
         if need_file(rel, why) and needle not in read(root, rel):
             problems.append(f"{rel}: no {needle!r} ({why})")
 
+    def commented(inc, macro):
+        """The entries of a registry that name their file; the others are problems."""
+        for args, comment in entries(root, inc, macro):
+            if args is None:
+                problems.append(f"{inc}: no file comment on {comment!r}")
+            else:
+                yield args, comment
+
     scen = read(root, "scenarios/README.md")
     tests_text = ""
     for d, _, files in os.walk(os.path.join(root, "tests")):
@@ -54,10 +62,7 @@ def recipe_problems(root, exists=None):
             if f.endswith((".cc", ".py", ".sh")):
                 tests_text += read(root, os.path.relpath(os.path.join(d, f), root))
 
-    for args, comment in entries(root, "src/features/feature_list.inc", "PMVS_FEATURE"):
-        if args is None:
-            problems.append(f"src/features/feature_list.inc: no file comment on {comment!r}")
-            continue
+    for args, comment in commented("src/features/feature_list.inc", "PMVS_FEATURE"):
         name, fn = args[0], args[1]
         need_text(f"src/features/{comment}", f"Jet {fn}(", f"feature {name}")
         if not re.search(r"\b" + name + r"\b", table_row(scen, "features")):
@@ -65,10 +70,7 @@ def recipe_problems(root, exists=None):
         need_text("scripts/pmvs_report/figures.py", f'"{name}"', f"feature {name}'s label")
 
     law_row = table_row(scen, "law")
-    for args, comment in entries(root, "src/control/law_list.inc", "PMVS_LAW"):
-        if args is None:
-            problems.append(f"src/control/law_list.inc: no file comment on {comment!r}")
-            continue
+    for args, comment in commented("src/control/law_list.inc", "PMVS_LAW"):
         name, factory, key, params = args[0], args[1], args[2].strip('"'), args[3]
         rel = f"src/control/{comment}"
         need_text(rel, f"{factory}(", f"law {name}")
@@ -79,10 +81,7 @@ def recipe_problems(root, exists=None):
         if f"`{name}`" not in law_row:
             problems.append(f"scenarios/README.md: law {name} not in the `law` row")
 
-    for args, comment in entries(root, "src/perturb/perturbation_list.inc", "PMVS_PERTURBATION"):
-        if args is None:
-            problems.append(f"src/perturb/perturbation_list.inc: no file comment on {comment!r}")
-            continue
+    for args, comment in commented("src/perturb/perturbation_list.inc", "PMVS_PERTURBATION"):
         key, make = args[0], args[-1]
         need_text("src/perturb/perturbations.h", f'#include "perturb/{comment}.h"',
                   f"perturbation {key}'s struct")
@@ -96,10 +95,7 @@ def recipe_problems(root, exists=None):
 
     model_row = table_row(scen, "robot.model")
     robots = read(root, "docs/robot_models.md")
-    for args, comment in entries(root, "src/robot/robot_list.inc", "PMVS_ROBOT"):
-        if args is None:
-            problems.append(f"src/robot/robot_list.inc: no file comment on {comment!r}")
-            continue
+    for args, comment in commented("src/robot/robot_list.inc", "PMVS_ROBOT"):
         name, factory, mjcf = args[0], args[1], args[2].strip('"')
         need_text(f"src/robot/{comment}", f"{factory}(", f"robot model {name}")
         need_file(f"models/{mjcf}", f"robot model {name}'s MJCF")
@@ -109,20 +105,14 @@ def recipe_problems(root, exists=None):
             problems.append(f"docs/robot_models.md: no section on robot model {name}")
 
     direct = read(root, "docs/direct_laws.md")
-    for args, comment in entries(root, "src/features/dense_feature_list.inc", "PMVS_DENSE_FEATURE"):
-        if args is None:
-            problems.append(f"src/features/dense_feature_list.inc: no file comment on {comment!r}")
-            continue
+    for args, comment in commented("src/features/dense_feature_list.inc", "PMVS_DENSE_FEATURE"):
         name, fn = args[0], args[1]
         need_text(f"src/features/{comment}", f"DenseFeatureValue {fn}(", f"dense feature {name}")
         if f"`{name}`" not in direct:
             problems.append(f"docs/direct_laws.md: dense feature {name} not named")
 
     depth_row = table_row(scen, "depth")
-    for args, comment in entries(root, "src/control/depth_list.inc", "PMVS_DEPTH"):
-        if args is None:
-            problems.append(f"src/control/depth_list.inc: no file comment on {comment!r}")
-            continue
+    for args, comment in commented("src/control/depth_list.inc", "PMVS_DEPTH"):
         name = args[0]
         for fn in set(args[1:3]):
             need_text(f"src/control/{comment}", f"InverseDepth {fn}(", f"depth model {name}")
@@ -130,20 +120,14 @@ def recipe_problems(root, exists=None):
             problems.append(f"scenarios/README.md: depth model {name} not in the `depth` row")
 
     arch = read(root, "docs/architecture.md")
-    for args, comment in entries(root, "src/plant/plant_list.inc", "PMVS_PLANT"):
-        if args is None:
-            problems.append(f"src/plant/plant_list.inc: no file comment on {comment!r}")
-            continue
+    for args, comment in commented("src/plant/plant_list.inc", "PMVS_PLANT"):
         name, factory = args[0], args[1]
         need_text(f"src/plant/{comment}", f"{factory}(", f"plant {name}")
         if f"| `{name}` |" not in arch:
             problems.append(f"docs/architecture.md: plant {name} not in the plant table")
 
     readme = read(root, "README.md")
-    for args, comment in entries(root, "src/app/command_list.inc", "PMVS_COMMAND"):
-        if args is None:
-            problems.append(f"src/app/command_list.inc: no file comment on {comment!r}")
-            continue
+    for args, comment in commented("src/app/command_list.inc", "PMVS_COMMAND"):
         rel = f"src/app/{comment}"
         need_text(rel, f"{args[0]}(", f"command {comment}")
         command = comment[len("cmd_"):-len(".cc")].replace("_", "-")
