@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "io/share_dir.h"
 #include "loop/frame_observer.h"
+#include "plant/world_resolve.h"
 #include "loop/interrupt.h"
 #include "loop/servo_run.h"
 #include "plant/servo_plant.h"
@@ -32,7 +33,7 @@ py::object Render(const py::object& scenario, const py::object& initial_arg, con
   const bool with_depth = BoolArg(depth_arg, "depth");
   const std::vector<std::string> sets = SetsArg(set, "set");
   const ScopedMujocoHandlers mujoco_handlers;  // a MuJoCo error raises RuntimeError (module.cc)
-  const Scenario sc = LoadScenarioArg(scenario, sets);
+  const Scenario sc = ResolveWorld(LoadScenarioArg(scenario, sets));
   RgbImage rgb;
   DepthImage depth;
   {

@@ -11,6 +11,7 @@
 #include "io/image_io.h"
 #include "plant/mujoco_plant.h"
 #include "plant/servo_plant.h"
+#include "plant/world_resolve.h"
 #include "scenario/scenario.h"
 #include "scenario/scenario_poses.h"
 
@@ -35,8 +36,9 @@ int Render(const RenderArgs& a) {
   if (!a.gl.empty()) sets.push_back("camera.gl=" + a.gl);
   // An MJCF scene is rendered with the default scenario's camera, texture and target.
   if (EndsWith(a.input, ".xml")) sets.push_back("scene=" + a.input);
-  const Scenario sc = a.input.empty() || EndsWith(a.input, ".xml") ? LoadDefaultScenario(sets)
-                                                                    : LoadScenario(a.input, sets);
+  const Scenario sc = ResolveWorld(a.input.empty() || EndsWith(a.input, ".xml")
+                                       ? LoadDefaultScenario(sets)
+                                       : LoadScenario(a.input, sets));
   if (!a.joints.empty() && !a.depth.empty()) {
     throw InputError("--depth: not with --joints (use --camera-pose)");
   }

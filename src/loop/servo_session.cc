@@ -23,6 +23,7 @@
 #include "loop/stop_policy.h"
 #include "perturb/perturbation_engine.h"
 #include "plant/servo_plant.h"
+#include "plant/world_resolve.h"
 #include "scenario/scenario_poses.h"
 #include "schema/fields.h"
 
@@ -68,7 +69,7 @@ struct TaughtView {
 
 struct ServoSession::State {
   State(const Scenario& s, const RunOptions& o, std::unique_ptr<ServoPlant> kept = nullptr)
-      : sc(s),
+      : sc(ResolveWorld(s)),
         opt(Effective(o)),
         lock(LockOutput(OutDir(sc, opt), opt)),
         dir(opt.write_files ? RunRecorder::CheckOutput(OutDir(sc, opt), opt,

@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "render/gl_context.h"
 #include "robot/camera_pose.h"
+#include "robot/world_scene.h"
 #include "scenario/scenario_poses.h"
 
 namespace pmvs {
@@ -76,7 +77,11 @@ class MujocoPlant : public ServoPlant {
   // The model as built (scene, camera, robot model), before any perturbation edits it: Reset
   // copies it back.
   MujocoPlant(const Scenario& s)
-      : w_(CreateServoWorld(s)), built_(mj_copyModel(nullptr, w_->m())), shape_(s.target.shape) {
+      : w_(CreateServoWorld(s)),
+        built_(mj_copyModel(nullptr, w_->m())),
+        shape_(s.target.shape),
+        fovy_deg_(s.camera.fovy_deg),
+        aspect_(static_cast<double>(s.camera.width) / s.camera.height) {
     overview_ = mj_name2id(w_->m(), mjOBJ_CAMERA, "overview");
     // The texture uploads of the perturbations, remembered for Reset.
     Renderer* renderer = w_->renderer.get();
@@ -111,6 +116,10 @@ class MujocoPlant : public ServoPlant {
   // The world (plant/world.h): the MuJoCo model and data, which the perturbations edit.
   const Eigen::Isometry3d& world_T_target() const override { return w_->world_T_target; }
   double SurfaceDistance(const Eigen::Isometry3d& camera_T_target) const override {
+    if (w_->scene.world) {  // the nearest geometry in view (robot/world_scene.h)
+      return NearestInView(w_->m(), w_->d(), w_->CameraPose(), fovy_deg_, aspect_,
+                           RobotRootBody(w_->m(), w_->scene.site_id));
+    }
     if (shape_.kind == TargetShapeKind::kPlane) return ServoPlant::SurfaceDistance(camera_T_target);
     const Eigen::Vector3d o = camera_T_target.inverse().translation();  // CV target frame
     return SurfaceOffset(shape_, w_->scene.target_width, w_->scene.target_height,
@@ -136,6 +145,7 @@ class MujocoPlant : public ServoPlant {
   std::unique_ptr<ServoWorld> w_;
   ModelPtr built_;
   TargetShape shape_;  // target.shape
+  double fovy_deg_, aspect_;  // the view that a world's SurfaceDistance probes
   std::set<int> edited_textures_;  // textures a perturbation changed since the last reset
   int overview_ = -1;
 };

@@ -6,6 +6,7 @@
 #include "core/plane_raster.h"
 #include "core/plane_warp.h"
 #include "io/image_io.h"
+#include "robot/world_file.h"
 #include "schema/fields.h"
 #include "scenario/scenario_poses.h"
 
@@ -131,6 +132,8 @@ class RaycastPlant : public ServoPlant {
 }  // namespace
 
 std::unique_ptr<ServoPlant> MakeRaycastPlant(const Scenario& s) {
+  if (IsWorldFile(s.scene))
+    throw InputError(s.scene + ": robot.model raycast renders the plane scene only, not a world");
   if (s.target.shape.kind != TargetShapeKind::kPlane) {
     throw InputError("target.shape.kind: the ray-cast plant renders the plane only, not '" +
                      FieldVisitor::NameOf(s.target.shape.kind, TargetShapeNames()) +

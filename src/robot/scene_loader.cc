@@ -5,8 +5,12 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "core/error.h"
+#include "io/share_dir.h"
+#include "robot/world_scene.h"
 
 namespace pmvs {
 namespace fs = std::filesystem;
@@ -139,19 +143,45 @@ struct VfsDeleter {
 // relative to that folder. Only the rewritten scene is in the VFS, under a name of its own in the
 // scene's folder, so includes and assets resolve from disk beside the scene as before, and no file
 // the scene refers to can be mistaken for it (not even one with the scene's own name).
-ModelPtr CompileInMemory(const std::string& xml, const std::string& path, std::string* warning) {
+// A world (robot/world_scene.h) is compiled the same way, from a wrapper in the world's folder
+// that includes the robot's and the slots' files, which are in the VFS too under names of their
+// own (`extra`: name, text).
+ModelPtr CompileInMemory(const std::string& xml, const std::string& path, std::string* warning,
+                         const std::vector<std::pair<std::string, std::string>>& extra = {}) {
   if (xml.empty()) throw InputError("scene file " + path + " is empty");
   const std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);  // about 2 MB: not on the stack
   mj_defaultVFS(vfs.get());
+  const fs::path folder = fs::path(path).parent_path();
+  auto add = [&](const std::string& name, const std::string& text) {
+    if (mj_makeEmptyFileVFS(vfs.get(), name.c_str(), static_cast<int>(text.size())) != 0)
+      throw SetupError("cannot hold the rewritten scene " + path + " in MuJoCo's VFS");
+    const int id = mj_findFileVFS(vfs.get(), name.c_str());
+    std::copy(text.begin(), text.end(), static_cast<char*>(vfs->filedata[id]));
+  };
   const std::string name =
-      (fs::path(path).parent_path() / ("pmvs-in-memory-" + fs::path(path).filename().string()))
-          .string();
-  if (mj_makeEmptyFileVFS(vfs.get(), name.c_str(), static_cast<int>(xml.size())) != 0)
-    throw SetupError("cannot hold the rewritten scene " + path + " in MuJoCo's VFS");
-  const int id = mj_findFileVFS(vfs.get(), name.c_str());
-  std::copy(xml.begin(), xml.end(), static_cast<char*>(vfs->filedata[id]));
+      (folder / ("pmvs-in-memory-" + fs::path(path).filename().string())).string();
+  add(name, xml);
+  for (const auto& [file, text] : extra) add((folder / file).string(), text);
   return Compile(name, vfs.get(), path, warning);
 }
+
+// The world `path` with the robot model's file and the occluder slots (robot/world_scene.h).
+ModelPtr CompileWorld(const SceneOptions& options, std::string* warning) {
+  const std::string& path = options.scene_path;
+  if (options.target_shape.kind != TargetShapeKind::kPlane)
+    throw InputError(path + ": target.shape.kind shapes pmvs's own target; a world (a scene "
+                     "without target_body) brings its own geometry");
+  const std::string robot = "pmvs-robot-" + options.robot_mjcf;
+  const std::string slots = "pmvs-world-slots.xml";
+  const std::string world = fs::path(path).filename().string();
+  if (world == robot || world == slots)
+    throw InputError(path + ": a world's file name must not be " + world);
+  return CompileInMemory(WorldWrapper(robot, slots, EscapeAttribute(world)), path, warning,
+                         {{robot, ReadText(ShareFile("models/" + options.robot_mjcf))},
+                          {slots, ReadText(ShareFile("models/world_slots.xml"))}});
+}
+
+Scene Finish(Scene scene, const SceneOptions& options);
 
 }  // namespace
 
@@ -189,6 +219,11 @@ Scene LoadScene(const SceneOptions& options) {
   std::string xml = ReadText(path);
   if (!(options.target_width > 0)) throw InputError("target width must be positive");
   Scene scene;
+  if (IsWorldText(xml)) {
+    scene.model = CompileWorld(options, &scene.compile_warning);
+    scene.world = true;
+    return Finish(std::move(scene), options);
+  }
   scene.target_width = scene.target_height = options.target_width;  // the shipped PNGs are square
   if (!options.texture_path.empty()) {
     int tw = 0, th = 0;
@@ -228,6 +263,14 @@ Scene LoadScene(const SceneOptions& options) {
     throw;
   }
 
+  return Finish(std::move(scene), options);
+}
+
+namespace {
+
+// The camera, the site, the render size and the data of a compiled scene or world.
+Scene Finish(Scene scene, const SceneOptions& options) {
+  const std::string& path = options.scene_path;
   mjModel* m = scene.model.get();
   scene.camera_id = mj_name2id(m, mjOBJ_CAMERA, "camera");
   scene.site_id = mj_name2id(m, mjOBJ_SITE, "optical_center");
@@ -238,8 +281,19 @@ Scene LoadScene(const SceneOptions& options) {
   m->vis.global.offheight = options.offheight;
   scene.data = DataPtr(mj_makeData(m));
   mj_forward(m, scene.data.get());
+  if (scene.world) {
+    // MuJoCo's near clip plane is znear times the model's extent, which a world's floor plane can
+    // make metres: it is brought to 1 cm at most, so that geometry in front of the camera is seen.
+    m->vis.map.znear = std::min<float>(m->vis.map.znear, static_cast<float>(0.01 / m->stat.extent));
+    scene.desired_camera = DesiredCameraPose(m, scene.data.get());
+    if (!scene.desired_camera)
+      throw InputError(path + ": a world needs a camera or site named desired_camera (or is a "
+                       "pmvs scene missing its target_body)");
+  }
   return scene;
 }
+
+}  // namespace
 
 void CheckNoWarnings(const mjModel* m, const mjData* d) {
   std::string list;

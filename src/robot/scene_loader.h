@@ -1,5 +1,6 @@
 // Loads a pmvs MJCF scene with the target texture, size and pose chosen at run time
-// (docs/testbed.md). The XML stays a valid model on its own; the loader rewrites attributes of the
+// (docs/testbed.md), or a world: an MJCF file without target_body, to which the robot is added
+// (robot/world_scene.h, docs/3d_scenes.md). The XML stays a valid model on its own; the loader rewrites attributes of the
 // elements named target_tex, target_mesh and target_body, and compiles the result from memory:
 // nothing is written beside the scene or anywhere else (scene_loader.cc, CompileInMemory).
 #pragma once
@@ -47,10 +48,15 @@ struct Scene {
   int site_id = -1;    // the site named "optical_center"
   double target_width = 0, target_height = 0;  // metres
   std::string compile_warning;  // MuJoCo's compiler warning text, empty when there was none
+  // A world (robot/world_scene.h): any MJCF file without target_body, with the robot added, and
+  // its desired camera (world_T_camera, CV frame); target_width/height are left as given.
+  bool world = false;
+  std::optional<Eigen::Isometry3d> desired_camera;
 };
 
 // Throws InputError (one line, naming the file) for a missing scene or texture, a texture that is
-// not a PNG, an MJCF compile error (MuJoCo's message included), or a missing camera/site.
+// not a PNG, an MJCF compile error (MuJoCo's message included), or a missing camera/site; for a
+// world, a missing desired_camera or a target.shape other than the plane.
 Scene LoadScene(const SceneOptions& options);
 
 // Compiles an MJCF file as is (no rewriting); same errors as LoadScene.

@@ -38,11 +38,11 @@ Eigen::Isometry3d TargetWorldPose(const Scenario& s) {
 }
 
 Eigen::Isometry3d DesiredCameraWorldPose(const Scenario& s) {
-  return TargetWorldPose(s) * DesiredTargetPose(s).inverse();
+  return BodyToCvTarget(TargetWorldPose(s)) * DesiredTargetPose(s).inverse();
 }
 
 Eigen::Isometry3d InitialCameraWorldPose(const Scenario& s) {
-  return TargetWorldPose(s) * InitialTargetPose(s).inverse();
+  return BodyToCvTarget(TargetWorldPose(s)) * InitialTargetPose(s).inverse();
 }
 
 Eigen::Isometry3d BodyToCvTarget(const Eigen::Isometry3d& world_T_body) {

@@ -30,7 +30,8 @@ Eigen::Isometry3d TargetWorldPose(const Scenario& s);
 Eigen::Isometry3d BodyToCvTarget(const Eigen::Isometry3d& world_T_body);
 
 // world_T_camera for the desired and initial cameras (computer-vision camera frame: x right,
-// y down, z forward): world_T_target * (camera_T_target)^-1.
+// y down, z forward): world_T_target * (camera_T_target)^-1, world_T_target the CV target frame
+// (BodyToCvTarget of TargetWorldPose), as the plants place the camera.
 Eigen::Isometry3d DesiredCameraWorldPose(const Scenario& s);
 Eigen::Isometry3d InitialCameraWorldPose(const Scenario& s);
 

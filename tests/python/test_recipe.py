@@ -1,4 +1,4 @@
-"""The README's recipe ("Adding a feature, a law, a depth model, a perturbation, a robot model, a plant or a command"),
+"""The README's recipe ("Adding a feature, a law, a depth model, a perturbation, a robot model, a plant, a world or a command"),
 checked for every registered part: each registry line names its file, and the files, rows and
 sections that the recipe lists exist. A missing one fails with its name."""
 import os
@@ -125,6 +125,16 @@ def recipe_problems(root, exists=None):
         need_text(f"src/plant/{comment}", f"{factory}(", f"plant {name}")
         if f"| `{name}` |" not in arch:
             problems.append(f"docs/architecture.md: plant {name} not in the plant table")
+
+    scenes_doc = read(root, "docs/3d_scenes.md")
+    worlds = os.path.join(root, "models", "worlds")
+    for name in sorted(os.listdir(worlds)) if os.path.isdir(worlds) else []:
+        if name.endswith(".xml"):
+            rel = f"models/worlds/{name}"
+            if f"| `{rel}` |" not in scenes_doc:
+                problems.append(f"docs/3d_scenes.md: world {rel} not in \"Shipped worlds\"")
+            if rel not in tests_text:
+                problems.append(f"tests/: no test names world {rel}")
 
     readme = read(root, "README.md")
     for args, comment in commented("src/app/command_list.inc", "PMVS_COMMAND"):

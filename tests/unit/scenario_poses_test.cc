@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "core/pose.h"
+#include "plant/servo_plant.h"
 #include "scenario/scenario.h"
 #include "test_support.h"
 
@@ -55,17 +56,27 @@ TEST(ScenarioPosesTest, InitialComposesRotationBeforeDesired) {
   EXPECT_TRUE(T.translation().isApprox(Eigen::Vector3d(0.1, 0.1, 1.5)));
 }
 
-TEST(ScenarioPosesTest, CameraWorldPosesSeeTheTarget) {
+// The camera world poses are where the plants put the camera: the CV target frame (the MJCF body
+// flipped, BodyToCvTarget) composed with the inverse of camera_T_target. Checked against the
+// ray-cast plant's world_T_target, as the servo session composes it, with the target turned over.
+TEST(ScenarioPosesTest, CameraWorldPosesAreWhereThePlantPutsTheCamera) {
   Scenario s = ParseScenario(
       "", "x.yaml",
       {"target.pose.position_m=[0.2, -0.1, 0.05]", "target.pose.rotation_deg=[180, 0, 15]",
-       "initial.translation_m=[0.1, 0.1, 0.7]", "initial.rotation_deg=[20, 20, 30]"});
-  Eigen::Isometry3d world_T_target = TargetWorldPose(s);
-  EXPECT_TRUE(world_T_target.translation().isApprox(Eigen::Vector3d(0.2, -0.1, 0.05)));
-  Eigen::Isometry3d a = DesiredCameraWorldPose(s).inverse() * world_T_target;
-  Eigen::Isometry3d b = InitialCameraWorldPose(s).inverse() * world_T_target;
-  EXPECT_TRUE(a.isApprox(DesiredTargetPose(s), 1e-12));
-  EXPECT_TRUE(b.isApprox(InitialTargetPose(s), 1e-12));
+       "initial.translation_m=[0.1, 0.1, 0.7]", "initial.rotation_deg=[20, 20, 30]",
+       "robot.model=raycast", "camera.width=64", "camera.height=48"});
+  const Eigen::Isometry3d world_T_body = TargetWorldPose(s);
+  EXPECT_TRUE(world_T_body.translation().isApprox(Eigen::Vector3d(0.2, -0.1, 0.05)));
+  const std::unique_ptr<ServoPlant> plant = MakeServoPlant(s);
+  const Eigen::Isometry3d& world_T_target = plant->world_T_target();
+  EXPECT_TRUE(world_T_target.isApprox(BodyToCvTarget(world_T_body), 1e-12));
+  EXPECT_TRUE(DesiredCameraWorldPose(s).isApprox(world_T_target * DesiredTargetPose(s).inverse(),
+                                                 1e-12));
+  EXPECT_TRUE(InitialCameraWorldPose(s).isApprox(world_T_target * InitialTargetPose(s).inverse(),
+                                                 1e-12));
+  // And the target is in front of the desired camera, Z* away along its optical axis.
+  const Eigen::Vector3d t = (DesiredCameraWorldPose(s).inverse() * world_T_target).translation();
+  EXPECT_NEAR(t.z(), s.desired.depth_m, 1e-12);
 }
 
 // The paper's initial poses must keep the whole target in front of the camera. Whether it is in

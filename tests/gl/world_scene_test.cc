@@ -1,0 +1,152 @@
+// Worlds: any MJCF file without pmvs's target (plant/world_resolve.h, docs/3d_scenes.md "Any MJCF
+// world"). The shipped torus world's rendered depth puts every pixel on the analytic torus or on
+// the floor; its desired pose is its desired_camera site's, with Z* measured along the optical
+// axis; the stop rule reads the distance to the nearest geometry in view; and a world written in
+// a folder of its own, which knows no robot, is servoed to its desired camera by the free camera.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "loop/servo_run.h"
+#include "plant/servo_plant.h"
+#include "plant/world_resolve.h"
+#include "scenario/scenario.h"
+#include "scenario/scenario_poses.h"
+#include "test_support.h"
+
+namespace pmvs {
+namespace {
+
+constexpr double kR = 0.15, kr = 0.06;  // scripts/make-mesh-world
+
+// The signed distance of world point p from the torus lying on z = 0 (its axis the world z).
+double TorusDistance(const Eigen::Vector3d& p) {
+  const double q = std::hypot(p.x(), p.y()) - kR;
+  return std::hypot(q, p.z() - kr) - kr;
+}
+
+Scenario Torus(std::vector<std::string> sets) {
+  sets.insert(sets.begin(), {"scene=models/worlds/torus.xml", "robot.model=free_camera",
+                             "camera.width=160", "camera.height=120"});
+  return LoadDefaultScenario(sets);
+}
+
+TEST(WorldScene, TheDesiredPoseIsTheSitesAndZStarIsMeasuredOnTheAxis) {
+  const Scenario sc = ResolveWorld(Torus({}));
+  // The site: 0.8 m above the floor, looking down, image x along world +x (CV y = world -y).
+  Eigen::Isometry3d site = Eigen::Isometry3d::Identity();
+  site.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();
+  site.translation() = Eigen::Vector3d(0, 0, 0.8);
+  EXPECT_NEAR(sc.desired.depth_m, 0.8, 1e-9);  // through the torus's hole, to the floor
+  const Eigen::Isometry3d des = DesiredCameraWorldPose(sc);
+  EXPECT_LT((des.matrix() - site.matrix()).cwiseAbs().maxCoeff(), 1e-12);
+  // The pose convention's target frame is where the axis meets the floor.
+  EXPECT_LT((BodyToCvTarget(TargetWorldPose(sc)).translation() - Eigen::Vector3d::Zero()).norm(),
+            1e-9);
+}
+
+TEST(WorldScene, TheTorusWorldsDepthLiesOnTheTorusOrTheFloor) {
+  for (const char* rotation : {"[0,0,0]", "[12,-8,15]"}) {
+    const Scenario sc = ResolveWorld(Torus({"initial.translation_m=[0.02,-0.03,0.05]",
+                                            std::string("initial.rotation_deg=") + rotation}));
+    std::unique_ptr<ServoPlant> p = MakeServoPlant(sc);
+    const Eigen::Isometry3d w_T_c = InitialCameraWorldPose(sc);
+    p->PlaceCamera(w_T_c);
+    EXPECT_LT((p->CameraPose().matrix() - w_T_c.matrix()).cwiseAbs().maxCoeff(), 1e-9);
+    GrayImage gray;
+    DepthImage depth;
+    p->RenderGrayDepth(&gray, &depth);
+    const Intrinsics& k = p->intrinsics();
+    int torus = 0, floor = 0, lit = 0;
+    double worst = 0;
+    for (int v = 0; v < depth.rows(); ++v) {
+      for (int u = 0; u < depth.cols(); ++u) {
+        const double Z = depth(v, u);
+        ASSERT_GT(Z, 0) << "every pixel sees the floor or the torus";
+        const Eigen::Vector3d w = w_T_c * Eigen::Vector3d(k.x(u) * Z, k.y(v) * Z, Z);
+        if (std::abs(w.z()) < 5e-4) {
+          ++floor;
+          continue;
+        }
+        ++torus;
+        lit += gray(v, u) > 0;
+        worst = std::max(worst, std::abs(TorusDistance(w)));
+      }
+    }
+    std::printf("[world] torus at rotation %s: %d torus pixels (%d lit), %d floor, worst offset "
+                "%.3f mm\n", rotation, torus, lit, floor, 1e3 * worst);
+    EXPECT_GT(torus, 1500);
+    EXPECT_GT(lit, torus * 9 / 10);
+    EXPECT_GT(floor, 1000);
+    // The mesh's facets lie inside the torus: by r (1 - cos(pi / 24)) = 0.51 mm across the 24
+    // around the minor circle, and by up to (R + r)(1 - cos(pi / 72)) = 0.20 mm across the 72
+    // around the major one; the depth buffer's rounding adds micrometres.
+    EXPECT_LT(worst, 8e-4);
+  }
+}
+
+// plane_crossed in a world: the nearest geometry along the rays of the view. Above the torus's
+// crest, looking down, it is the height above the crest (2 r = 0.12 m).
+TEST(WorldScene, TheStopRuleReadsTheNearestGeometryInView) {
+  const Scenario sc = ResolveWorld(Torus({}));
+  std::unique_ptr<ServoPlant> p = MakeServoPlant(sc);
+  for (const double h : {0.5, 0.2, 0.13}) {
+    Eigen::Isometry3d w_T_c = DesiredCameraWorldPose(sc);
+    w_T_c.translation() = Eigen::Vector3d(kR, 0, h);
+    p->PlaceCamera(w_T_c);
+    EXPECT_NEAR(p->SurfaceDistance(p->TargetInCamera()), h - 2 * kr, 1e-4) << "at height " << h;
+  }
+}
+
+// A world in a folder of its own (not the share folder), knowing no robot: a textured poster and
+// a box on a black floor, the desired camera 0.7 m away and tilted 20 degrees. The free camera
+// starts 3 cm and 4 degrees off and the luminance law brings it to the site's pose.
+TEST(WorldScene, AUsersOwnWorldIsServoedToItsDesiredCamera) {
+  const std::string dir = test::ScratchDir("user_world");
+  std::filesystem::copy_file(test::SourcePath("textures/natural.png"), dir + "/poster.png",
+                             std::filesystem::copy_options::overwrite_existing);
+  std::ofstream(dir + "/my world.xml") << R"(<mujoco model="my_world">
+  <asset>
+    <texture name="poster" type="2d" file="poster.png"/>
+    <material name="poster" texture="poster" specular="0" shininess="0"/>
+    <material name="black" rgba="0 0 0 1" specular="0"/>
+  </asset>
+  <worldbody>
+    <light directional="true" castshadow="false" dir="-0.3 -0.2 -1" diffuse="0.7 0.7 0.7"/>
+    <geom name="floor" type="plane" size="4 4 0.1" material="black"/>
+    <geom name="poster" type="box" size="0.25 0.25 0.004" pos="1 0.5 0.004" material="poster"/>
+    <geom name="box" type="box" size="0.04 0.06 0.03" pos="1.05 0.45 0.038" material="poster"/>
+    <site name="desired_camera" pos="1 0.26 0.66" euler="20 0 0"/>
+  </worldbody>
+</mujoco>
+)";
+  const Scenario sc = LoadDefaultScenario(
+      {"scene=" + dir + "/my world.xml", "robot.model=free_camera", "camera.width=160",
+       "camera.height=120", "servo.law=luminance", "initial.translation_m=[0.02,-0.01,0.02]",
+       "initial.rotation_deg=[2,-3,2]"});
+  RunOptions o;
+  o.out_dir = dir + "/run";
+  o.progress = false;
+  o.force = true;
+  const RunResult r = RunServo(sc, o);
+  const double mm = r.summary["final_pose_error"]["translation_norm_mm"];
+  std::printf("[world] user's world, luminance: %s after %d iterations, %.3f mm\n",
+              r.summary["status"].get<std::string>().c_str(), r.iterations, mm);
+  EXPECT_TRUE(r.success);
+  EXPECT_LT(mm, 1.0);
+  // The pose it arrived at is the site's (euler 20 0 0: the camera tilted about world x).
+  const Scenario resolved = ResolveWorld(sc);
+  Eigen::Isometry3d site = Eigen::Isometry3d::Identity();
+  site.linear() = Eigen::AngleAxisd(20 * M_PI / 180, Eigen::Vector3d::UnitX()).toRotationMatrix() *
+                  Eigen::Vector3d(1, -1, -1).asDiagonal();
+  site.translation() = Eigen::Vector3d(1, 0.26, 0.66);
+  EXPECT_LT((DesiredCameraWorldPose(resolved).matrix() - site.matrix()).cwiseAbs().maxCoeff(),
+            1e-9);
+}
+
+}  // namespace
+}  // namespace pmvs
