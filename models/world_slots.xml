@@ -1,7 +1,7 @@
 <!-- What pmvs adds to a world (docs/3d_scenes.md, "Any MJCF world") besides the robot: the
      occluder slots of perturbations.occluders (src/perturb/occluders.cc), mocap bodies far out of
-     view as in scene_plane.xml, and no headlight, whose light would move with the camera and
-     break brightness constancy. A world's own <visual><headlight> comes after this file and holds. -->
+     view as in scene_plane.xml, a camera for the video's overview, and no headlight, whose light
+     would move with the camera and break brightness constancy. A world's own <visual><headlight> comes after this file and holds. -->
 <mujoco model="world_slots">
   <visual>
     <headlight ambient="0 0 0" diffuse="0 0 0" specular="0 0 0"/>
@@ -17,6 +17,9 @@
               emission="0"/>
   </asset>
   <worldbody>
+    <!-- The video's overview camera where the world has none of its own named "overview": the
+         loader aims it at the desired view (src/robot/world_scene.cc, AimOverview). -->
+    <camera name="pmvs_overview" pos="0 0 3" fovy="45"/>
     <body name="occluder0" mocap="true" pos="0 0 -1000">
       <geom name="occluder0" type="box" size="0.05 0.05 0.05" material="occluder0_mat" contype="0"
             conaffinity="0" mass="0"/>

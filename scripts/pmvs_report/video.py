@@ -1,12 +1,18 @@
 """run.mp4: the camera view beside the external `overview` camera (frames/overview_*.png, written
-by `pmvs run --video`), with the iteration and the feature-error norm drawn on; H.264 by ffmpeg."""
+by `pmvs run --video`), with the iteration and the feature-error norm drawn on, and, when the run
+wrote depth frames (output.depth_frames), the metric depth as a colour map on one scale beside
+them (the latest depth frame at or before each frame); H.264 by ffmpeg."""
+import bisect
 import os
 import shutil
 import subprocess
 
+import matplotlib
 import matplotlib.image as mpimg
 import matplotlib.pyplot as plt
 import numpy as np
+
+from .figures import _depth_mm
 
 
 def _rgb(path):
@@ -66,6 +72,26 @@ def _blend(canvas, rgba, x, y):
     canvas[y: y + h, x: x + w] = (dst * (1 - alpha) + src[..., :3] * alpha + 0.5).astype(np.uint8)
 
 
+def depth_scale(paths):
+    """(lo, hi) in mm: the 1st and 99th percentiles of the seen depth over up to 20 of the frames,
+    or None when none sees anything."""
+    step = max(1, len(paths) // 20)
+    seen = [d[np.isfinite(d)] for d in (_depth_mm(p) for p in paths[::step])]
+    seen = [s for s in seen if s.size]
+    if not seen:
+        return None
+    lo, hi = np.percentile(np.concatenate(seen), [1, 99])
+    return float(lo), float(max(hi, lo + 1))
+
+
+def depth_rgb(path, lo, hi):
+    """A depth frame as viridis colours, lo to hi mm; black where nothing is seen."""
+    d = _depth_mm(path)
+    rgb = matplotlib.colormaps["viridis"](np.clip((d - lo) / (hi - lo), 0, 1))[..., :3]
+    rgb[~np.isfinite(d)] = 0
+    return (rgb * 255 + 0.5).astype(np.uint8)
+
+
 def write_video(run, out_path, fps=15, max_frames=300, ffmpeg=None):
     """Writes out_path; returns it, or None when there are no overview frames or no ffmpeg."""
     ffmpeg = ffmpeg or shutil.which("ffmpeg")
@@ -80,15 +106,22 @@ def write_video(run, out_path, fps=15, max_frames=300, ffmpeg=None):
     if run.has("iteration", "error_norm"):
         err = dict(zip(run.log["iteration"].astype(int), run.log["error_norm"]))
 
+    depths = run.frames("depth")
+    scale = depth_scale([p for _, p in depths]) if depths else None
+    depth_its = [i for i, _ in depths]
+
     a0 = _fit_height(_rgb(cams[views[0][0]]), _rgb(views[0][1]).shape[0])
     h = a0.shape[0] + a0.shape[0] % 2
     cam_w = a0.shape[1]
-    w = cam_w + _fit_height(_rgb(views[0][1]), h).shape[1]
+    view_w = _fit_height(_rgb(views[0][1]), h).shape[1]
+    w = cam_w + view_w + (cam_w if scale else 0)
     w += w % 2
     fs = max(8, h // 32)
     label = _TextRenderer(fs)
     overlay = label.render("iteration 00000\n|e| = 0.000e+00")
     cam_label, view_label = label.render("camera"), label.render("overview")
+    if scale:
+        depth_label = label.render(f"depth {scale[0]:.0f}-{scale[1]:.0f} mm")
 
     cmd = [ffmpeg, "-hide_banner", "-loglevel", "error", "-y", "-f", "rawvideo",
            "-pix_fmt", "rgb24", "-s", f"{w}x{h}", "-r", str(fps), "-i", "-",
@@ -110,6 +143,13 @@ def write_video(run, out_path, fps=15, max_frames=300, ffmpeg=None):
             _blend(canvas, overlay, m, m)
             _blend(canvas, cam_label, m, h - cam_label.shape[0] - m)
             _blend(canvas, view_label, cam_w + m, h - view_label.shape[0] - m)
+            k = bisect.bisect_right(depth_its, it) - 1
+            if scale and k >= 0:
+                dpanel = _fit_height(depth_rgb(depths[k][1], *scale), h)
+                x0 = cam_w + view_w
+                dw = min(dpanel.shape[1], w - x0)
+                canvas[: dpanel.shape[0], x0: x0 + dw] = dpanel[:, :dw]
+                _blend(canvas, depth_label, x0 + m, h - depth_label.shape[0] - m)
             proc.stdin.write(canvas.tobytes())
     finally:
         proc.stdin.close()

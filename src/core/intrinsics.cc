@@ -7,6 +7,15 @@
 
 namespace pmvs {
 
+Intrinsics PinholeFromFovy(int width, int height, double fovy_deg) {
+  Intrinsics k;
+  k.fy = 0.5 * height / std::tan(0.5 * fovy_deg * M_PI / 180.0);
+  k.fx = k.fy;
+  k.cx = 0.5 * (width - 1);
+  k.cy = 0.5 * (height - 1);
+  return k;
+}
+
 void ValidateIntrinsics(const Intrinsics& k) {
   auto bad = [](const char* name, double v) {
     throw InputError(std::string("intrinsics: ") + name + " = " + std::to_string(v) +

@@ -15,6 +15,10 @@ struct Intrinsics {
   double pixel_area() const { return 1.0 / (fx * fy); }
 };
 
+// The rendered camera's intrinsics: MuJoCo's pinhole of vertical field of view fovy_deg at
+// width x height pixels (square pixels, the centre at ((W - 1) / 2, (H - 1) / 2)).
+Intrinsics PinholeFromFovy(int width, int height, double fovy_deg);
+
 // Throws InputError unless fx, fy are positive and all four are finite.
 void ValidateIntrinsics(const Intrinsics& k);
 

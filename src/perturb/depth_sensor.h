@@ -22,6 +22,9 @@ struct DepthSensorPerturbation {
   // where that falls outside the image).
   double shift_px[2] = {0.0, 0.0};
   double rotation_deg = 0.0;
+  // No return at grazing incidence: a pixel whose surface (its normal from the back-projected
+  // neighbours) meets the viewing ray more than grazing_deg away from head-on; 90 = off.
+  double grazing_deg = 90.0;
   std::uint64_t seed = 1;
 };
 

@@ -21,6 +21,7 @@ struct PerturbedWorld;
 struct PerturbationContext {
   double rate_hz = 30;      // camera.rate_hz: frames per second
   std::string robot_model;  // robot.model, for the messages
+  Intrinsics camera;        // the rendered camera's true intrinsics (the depth sensor's rays)
 };
 
 class Perturbation {

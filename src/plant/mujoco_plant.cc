@@ -83,6 +83,8 @@ class MujocoPlant : public ServoPlant {
         fovy_deg_(s.camera.fovy_deg),
         aspect_(static_cast<double>(s.camera.width) / s.camera.height) {
     overview_ = mj_name2id(w_->m(), mjOBJ_CAMERA, "overview");
+    // A world without an overview of its own has the one the loader aimed (robot/world_scene.h).
+    if (overview_ < 0) overview_ = mj_name2id(w_->m(), mjOBJ_CAMERA, "pmvs_overview");
     // The texture uploads of the perturbations, remembered for Reset.
     Renderer* renderer = w_->renderer.get();
     std::set<int>* edited = &edited_textures_;

@@ -23,10 +23,7 @@ class RaycastPlant : public ServoPlant {
         world_T_target_(BodyToCvTarget(TargetWorldPose(s))),
         max_linear_(s.robot.max_linear_speed),
         max_angular_(s.robot.max_angular_speed) {
-    k_.fy = 0.5 * s.camera.height / std::tan(0.5 * s.camera.fovy_deg * M_PI / 180.0);
-    k_.fx = k_.fy;
-    k_.cx = 0.5 * (s.camera.width - 1);
-    k_.cy = 0.5 * (s.camera.height - 1);
+    k_ = PinholeFromFovy(s.camera.width, s.camera.height, s.camera.fovy_deg);
     opt_.width = s.camera.width;
     opt_.height = s.camera.height;
     opt_.supersample = s.camera.supersample;

@@ -289,6 +289,8 @@ Scene Finish(Scene scene, const SceneOptions& options) {
     if (!scene.desired_camera)
       throw InputError(path + ": a world needs a camera or site named desired_camera (or is a "
                        "pmvs scene missing its target_body)");
+    AimOverview(m, scene.data.get(), *scene.desired_camera, RobotRootBody(m, scene.site_id));
+    mj_forward(m, scene.data.get());
   }
   return scene;
 }

@@ -107,6 +107,36 @@ bool TextureInView(const mjModel* m, const mjData* d, const Eigen::Isometry3d& w
   return false;
 }
 
+void AimOverview(mjModel* m, const mjData* d, const Eigen::Isometry3d& world_T_desired,
+                 int exclude) {
+  const int cam = mj_name2id(m, mjOBJ_CAMERA, "pmvs_overview");
+  const Eigen::Vector3d axis = world_T_desired.linear().col(2);
+  const double z = RayDistance(m, d, world_T_desired.translation(), axis, exclude);
+  if (cam < 0 || !(z > 0)) return;
+  const Eigen::Vector3d p = world_T_desired.translation() + z * axis;  // what the view centres
+  // Back along the axis, turned 40 degrees towards the world's up (or the camera's -y when the
+  // axis is vertical), 2.5 Z* away.
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ() - axis.dot(Eigen::Vector3d::UnitZ()) * axis;
+  if (up.norm() < 1e-6) up = -world_T_desired.linear().col(1);
+  up.normalize();
+  const double a = 40 * M_PI / 180;
+  const Eigen::Vector3d eye = p + 2.5 * z * (-std::cos(a) * axis + std::sin(a) * up);
+  const Eigen::Vector3d forward = (p - eye).normalized();
+  const Eigen::Vector3d side = forward.cross(Eigen::Vector3d::UnitZ());
+  const Eigen::Vector3d x =
+      side.norm() > 1e-6 ? side.normalized() : Eigen::Vector3d(world_T_desired.linear().col(0));
+  Eigen::Matrix3d R;  // a MuJoCo camera: x right, y up, looking along -z
+  R.col(0) = x;
+  R.col(2) = -forward;
+  R.col(1) = R.col(2).cross(x);
+  const Eigen::Quaterniond q(R);
+  for (int i = 0; i < 3; ++i) m->cam_pos[3 * cam + i] = eye[i];
+  m->cam_quat[4 * cam + 0] = q.w();
+  m->cam_quat[4 * cam + 1] = q.x();
+  m->cam_quat[4 * cam + 2] = q.y();
+  m->cam_quat[4 * cam + 3] = q.z();
+}
+
 int RobotRootBody(const mjModel* m, int site) {
   return site < 0 ? -1 : m->body_rootid[m->site_bodyid[site]];
 }

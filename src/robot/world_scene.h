@@ -46,6 +46,11 @@ bool InsideGeometry(const mjModel* m, const mjData* d, const Eigen::Vector3d& or
 bool TextureInView(const mjModel* m, const mjData* d, const Eigen::Isometry3d& world_T_camera,
                    double fovy_deg, double aspect, int exclude);
 
+// Aims the world's camera pmvs_overview (models/world_slots.xml) at the point where the desired
+// camera's optical axis meets the world, from 2.5 times that distance, up and back from the
+// desired camera by 40 degrees; nothing when the world has no such point.
+void AimOverview(mjModel* m, const mjData* d, const Eigen::Isometry3d& world_T_desired, int exclude);
+
 // The robot's root body: the body that carries `site` whose parent is the world (the free
 // camera's rig, the gantry's base); what the ray casts above exclude.
 int RobotRootBody(const mjModel* m, int site);

@@ -100,7 +100,8 @@ void Fields(FieldVisitor& v, Scenario& s);
 
 // What the perturbation mechanisms need of the rest of the scenario (perturb/perturbation.h).
 inline PerturbationContext PerturbationContextOf(const Scenario& s) {
-  return {s.camera.rate_hz, s.robot.model};
+  return {s.camera.rate_hz, s.robot.model,
+          PinholeFromFovy(s.camera.width, s.camera.height, s.camera.fovy_deg)};
 }
 
 // Parses a scenario file; `sets` are "key.path=value" overrides applied before validation. A

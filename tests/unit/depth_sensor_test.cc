@@ -1,7 +1,7 @@
 // perturbations.depth_sensor (perturb/depth_sensor.cc): the noise's sigma grows as Z^2, the range
 // limits leave no return (0), quantisation rounds to its step, latency delays by whole frames, a
 // seed repeats the maps bit for bit; depth edges lose their returns and the misregistration moves
-// the map; and a law with servo.depth: current sees the perturbed depth
+// the map; grazing incidence loses its return where the closed form says; and a law with servo.depth: current sees the perturbed depth
 // (its run differs from the clean one) and still arrives, on the ray-cast plant.
 #include <gtest/gtest.h>
 
@@ -91,6 +91,39 @@ TEST(DepthSensor, EdgesAndMisregistration) {
   turn->ProcessDepth(&turned, 0);
   for (int v = 0; v < 4; ++v)
     for (int u = 0; u < 5; ++u) EXPECT_EQ(turned(v, u), ramp(3 - v, 4 - u)) << u << " " << v;
+}
+
+// grazing_deg against the closed form: on the plane 1/Z = (A, B, C) . (x, y, 1), whose normal is
+// (A, B, C), the ray through (x, y) meets it at cos theta = |(A, B, C) . (x, y, 1)| /
+// (|(A, B, C)| |(x, y, 1)|). A plane turned 55 degrees about the camera's y axis spans 33 to 77
+// degrees of incidence across a 45-degree view: with grazing_deg 60, every pixel beyond 60.5
+// degrees loses its return and every pixel below 59.5 keeps it.
+TEST(DepthSensor, GrazingAnglesLoseTheirReturn) {
+  const Scenario s = LoadDefaultScenario(
+      {"camera.width=160", "camera.height=120", "perturbations.depth_sensor={grazing_deg: 60}"});
+  auto e = MakePerturbationEngine(s.perturbations, PerturbationContextOf(s), nullptr);
+  const Intrinsics k = PinholeFromFovy(160, 120, s.camera.fovy_deg);
+  const double a = 55 * M_PI / 180, d = 0.8;
+  const Eigen::Vector3d abc = Eigen::Vector3d(std::sin(a), 0, std::cos(a)) / d;
+  DepthImage depth(120, 160);
+  for (int v = 0; v < 120; ++v)
+    for (int u = 0; u < 160; ++u)
+      depth(v, u) = static_cast<float>(1 / abc.dot(Eigen::Vector3d(k.x(u), k.y(v), 1)));
+  DepthImage seen = depth;
+  e->ProcessDepth(&seen, 0);
+  int dropped = 0, kept = 0, wrong = 0;
+  for (int v = 0; v < 120; ++v)
+    for (int u = 0; u < 160; ++u) {
+      const Eigen::Vector3d r(k.x(u), k.y(v), 1);
+      const double theta = std::acos(std::abs(abc.dot(r)) / (abc.norm() * r.norm())) * 180 / M_PI;
+      if (theta > 60.5) wrong += seen(v, u) != 0, ++dropped;
+      if (theta < 59.5) wrong += seen(v, u) != depth(v, u), ++kept;
+    }
+  std::printf("[depth sensor] grazing 60 deg: %d pixels beyond 60.5 deg, %d below 59.5, %d wrong\n",
+              dropped, kept, wrong);
+  EXPECT_GT(dropped, 2000);
+  EXPECT_GT(kept, 2000);
+  EXPECT_EQ(wrong, 0);
 }
 
 TEST(DepthSensor, ALawWithTheFramesDepthSeesTheNoiseAndArrives) {
