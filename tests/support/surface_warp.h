@@ -3,10 +3,13 @@
 // finite-difference checks of the laws' interaction matrices on 3D structure, as
 // core/plane_warp.h is for the plane. Each sub-sample's ray is intersected with the analytic
 // surface (the plane and the fold's halves in closed form, the cylinder as a quadric, the relief
-// by Newton's method from the base plane), and the texture sampled bilinearly at the texture point
-// the surface carries there. The surface extends beyond the texture (the background, 0, is
-// painted there), so that the depth map has no jump at the texture's edge: brightness constancy
-// holds at every pixel. Header-only; used by tests/unit/shape_fd_test.cc.
+// by Newton's method from the base plane, the blocks as a height field of flat cells and
+// vertical walls, the nearest of every cell top and wall the ray meets), and the texture sampled
+// bilinearly at the texture point the surface carries there. The surface extends beyond the
+// texture (the background, 0, is painted there; the blocks' edge cells go on at their level), so
+// that the depth map has no jump at the texture's edge; the blocks' walls are its only depth
+// edges. A wall carries the texture point above which it stands (a texel column, drawn down the
+// wall). Header-only; used by tests/unit/shape_fd_test.cc.
 #pragma once
 #include <cmath>
 
@@ -26,9 +29,38 @@ inline bool HitSurface(const TargetShape& sh, double w, double h, const Eigen::V
   double s = -1;
   switch (sh.kind) {
     case TargetShapeKind::kPlane:
-    case TargetShapeKind::kBlocks:  // not rendered here: its walls need occlusion
       s = -b.z() / a.z();
       break;
+    case TargetShapeKind::kBlocks: {
+      // The height of the cell under (x, y), the edge cells extended (SurfacePoint's clamp).
+      auto height = [&](double x, double y) { return SurfacePoint(sh, w, h, x, y).z(); };
+      auto take = [&](double si) {
+        if (si > 0 && (s < 0 || si < s)) s = si;
+      };
+      for (int i = 0; i < 4; ++i)  // the cell tops, each within its cell (unbounded at the edge)
+        for (int j = 0; j < 4; ++j) {
+          const double x0 = i == 0 ? -1e9 : w * (i / 4.0 - 0.5), x1 = i == 3 ? 1e9 : w * ((i + 1) / 4.0 - 0.5);
+          const double y0 = j == 0 ? -1e9 : h * (j / 4.0 - 0.5), y1 = j == 3 ? 1e9 : h * ((j + 1) / 4.0 - 0.5);
+          const double z = height(0.5 * (std::max(x0, -w / 2) + std::min(x1, w / 2)),
+                                  0.5 * (std::max(y0, -h / 2) + std::min(y1, h / 2)));
+          const double si = (z - b.z()) / a.z();
+          const Eigen::Vector3d P = si * a + b;
+          if (P.x() >= x0 && P.x() < x1 && P.y() >= y0 && P.y() < y1) take(si);
+        }
+      // The walls on the 3 inner lines of each direction: where the ray crosses the line
+      // between the lower and the higher of the two cells beside it.
+      for (int axis = 0; axis < 2; ++axis)
+        for (int k = 1; k < 4; ++k) {
+          const double c = (axis == 0 ? w : h) * (k / 4.0 - 0.5);
+          const double si = (c - b[axis]) / a[axis];
+          const Eigen::Vector3d P = si * a + b;
+          const double e = 1e-9 * (axis == 0 ? w : h);
+          const double z0 = axis == 0 ? height(c - e, P.y()) : height(P.x(), c - e);
+          const double z1 = axis == 0 ? height(c + e, P.y()) : height(P.x(), c + e);
+          if (P.z() >= std::min(z0, z1) && P.z() <= std::max(z0, z1)) take(si);
+        }
+      break;
+    }
     case TargetShapeKind::kRelief: {
       s = -b.z() / a.z();
       const double kx = 2 * M_PI / w, ky = 2 * M_PI / h, A = sh.amplitude_m;

@@ -134,6 +134,63 @@ INSTANTIATE_TEST_SUITE_P(Shapes, ShapeFd,
                                   std::to_string(std::get<1>(info.param));
                          });
 
+// The blocks (step 0.02 m, 4 x 4 cells at 4 levels), whose walls are depth edges where the
+// camera's motion uncovers and hides surface, so brightness constancy, on which every L rests,
+// breaks there. Luminance's L with the depth map is checked per pixel: at pixels more than 3 px
+// from a depth edge (no jump over 5 mm within 3 px) it predicts the change of intensity within
+// the plane checks' 2e-3 of the column's norm; within 3 px of an edge its error is printed, as
+// measured, and so is the error of every feature that sums over the image.
+TEST(ShapeFdBlocks, AwayFromTheWallsLuminancesLMatchesFiniteDifferences) {
+  TargetShape sh;
+  sh.kind = TargetShapeKind::kBlocks;
+  sh.step_m = 0.02;
+  const Eigen::Isometry3d c_T_o = Pose(0.12, -0.1, 0.2, {0.01, -0.02, 0.8});
+  DepthImage Z;
+  const GrayImage I = Render(sh, c_T_o, &Z);
+  std::vector<std::pair<Eigen::Isometry3d, GrayImage>> moved;
+  test::FdColumns(c_T_o, kDt, [&](const Eigen::Isometry3d& P) {
+    moved.push_back({P, Render(sh, P)});
+    return Eigen::VectorXd();
+  });
+  auto image_at = [&](const Eigen::Isometry3d& P) -> const GrayImage& {
+    for (const auto& [pose, image] : moved)
+      if (pose.matrix() == P.matrix()) return image;
+    throw std::logic_error("no render at this pose");
+  };
+  const Plane any{0, 0, 1};
+  for (const auto& [name, f] : Features(I)) {
+    const Eigen::MatrixXd fd = test::FdColumns(
+        c_T_o, kDt, [&](const Eigen::Isometry3d& P) { return f(image_at(P), any).s; });
+    const Eigen::MatrixXd L = f(I, InverseDepth(Z)).L;
+    if (name != "luminance") {
+      std::printf("[shape fd] blocks %-18s: depth map %.2e (with the walls)\n", name.c_str(),
+                  test::WorstColumnError(fd, L));
+      continue;
+    }
+    const int border = DenseSettings().border_px, w = I.cols() - 2 * border;
+    double away = 0, near = 0;
+    int n_away = 0, n_near = 0;
+    for (int v = border; v < I.rows() - border; ++v)
+      for (int u = border; u < I.cols() - border; ++u) {
+        bool edge = false;
+        for (int dv = -3; dv <= 3 && !edge; ++dv)
+          for (int du = -3; du <= 3 && !edge; ++du)
+            edge = std::abs(Z(v + dv, u + du) - Z(v, u)) > 5e-3;
+        const int r = (v - border) * w + (u - border);
+        double e = 0;
+        for (int k = 0; k < 6; ++k)
+          e = std::max(e, std::abs(fd(r, k) - L(r, k)) / L.col(k).norm());
+        (edge ? near : away) = std::max(edge ? near : away, e);
+        ++(edge ? n_near : n_away);
+      }
+    std::printf("[shape fd] blocks luminance: %d pixels away from the walls %.2e, %d near them "
+                "%.2e\n", n_away, away, n_near, near);
+    EXPECT_GT(n_near, 1000);
+    EXPECT_GT(n_away, 30000);
+    EXPECT_LT(away, kLimit);
+  }
+}
+
 // On the plane the surface renderer is core/plane_warp.h's: the same image to float rounding.
 TEST(SurfaceWarp, OnThePlaneItIsThePlaneWarp) {
   const Eigen::Isometry3d c_T_o = Pose(0.2, -0.15, 0.1, {-0.03, 0.02, 0.78});
