@@ -12,6 +12,7 @@
 #include "control/servo_law.h"
 #include "core/error.h"
 #include "loop/servo_run.h"
+#include "perturb/perturbation_engine.h"
 #include "plant/mujoco_probe.h"
 #include "plant/servo_plant.h"
 #include "robot/robot_names.h"
@@ -174,6 +175,46 @@ std::string WorldPerturbationHash() {
   return h.Hex();
 }
 
+// The shipped world (docs/3d_scenes.md, "Any MJCF world") as the MuJoCo plant composes and
+// resolves it, without a renderer (plant/mujoco_probe.h, ProbeWorld).
+std::string WorldsHash() {
+  Hash h;
+  for (const char* model : {"free_camera", "gantry"}) {
+    const Scenario s = LoadDefaultScenario(
+        {"scene=models/worlds/torus.xml", std::string("robot.model=") + model,
+         "initial.translation_m=[0.03, -0.02, 0.05]", "initial.rotation_deg=[5, -4, 10]"});
+    for (double x : ProbeWorld(s)) h.Add(x);
+  }
+  return h.Hex();
+}
+
+// perturbations.depth_sensor on a fixed depth map: a plane turned 40 degrees with a box 5 cm
+// proud of it, over three frames (noise, quantisation, edges, grazing incidence,
+// misregistration, latency), through the perturbation engine as the session applies it.
+std::string DepthSensorHash() {
+  const Scenario s = LoadDefaultScenario(
+      {"camera.width=96", "camera.height=72",
+       "perturbations.depth_sensor={noise_z2: 0.004, quantize_mm: 2, min_range_m: 0.3, "
+       "max_range_m: 1.6, edge_jump_m: 0.01, grazing_deg: 70, shift_px: [1.5, -1], "
+       "rotation_deg: 2, latency_frames: 1, seed: 7}"});
+  const std::unique_ptr<PerturbationEngine> e =
+      MakePerturbationEngine(s.perturbations, PerturbationContextOf(s), nullptr);
+  const Intrinsics k = PinholeFromFovy(96, 72, s.camera.fovy_deg);
+  Hash h;
+  for (int it = 0; it < 3; ++it) {
+    DepthImage d(72, 96);
+    for (int v = 0; v < 72; ++v)
+      for (int u = 0; u < 96; ++u) {
+        const double x = k.x(u), y = k.y(v);
+        const double z = 1 / ((std::sin(0.7) * x + std::cos(0.7)) / (0.8 + 0.01 * it));
+        d(v, u) = static_cast<float>(u > 30 && u < 60 && v > 20 && v < 50 ? z - 0.05 : z);
+      }
+    e->ProcessDepth(&d, it);
+    for (Eigen::Index i = 0; i < d.size(); ++i) h.Add(d.data()[i]);
+  }
+  return h.Hex();
+}
+
 }  // namespace
 
 nlohmann::json BehaviourFingerprint() {
@@ -195,6 +236,8 @@ nlohmann::json BehaviourFingerprint() {
   }
   entries["robot:raycast"] = RaycastHash();
   entries["world"] = WorldPerturbationHash();
+  entries["scene:worlds"] = WorldsHash();
+  entries["depth_sensor"] = DepthSensorHash();
   return {{"version", kVersion}, {"entries", entries}};
 }
 

@@ -12,6 +12,11 @@
 //                    camera poses, joints and twist tracking
 //   robot:raycast    the ray-cast plant with its fast renderer (core/plane_raster.h): its images
 //                    and poses under a fixed twist sequence
+//   world            the world-side perturbations on the MuJoCo model: lights, material,
+//                    occluders, texture
+//   scene:worlds     the shipped torus world as composed and resolved, without rendering: Z*,
+//                    the target frame, geoms, meshes, textures, the stop rule's probe
+//   depth_sensor     perturbations.depth_sensor on a fixed depth map over three frames
 // Numbers are hashed at 9 significant digits, so that the last bits of a libm call cannot move it;
 // `pmvs fingerprint` runs it with the scalar kernels (the moment kernels of every SIMD set are
 // bit-identical, core/simd_dispatch.h, but the dense laws' AVX2 filters round differently).

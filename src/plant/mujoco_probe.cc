@@ -4,7 +4,10 @@
 #include "perturb/perturbed_world.h"
 #include "plant/mujoco_plant.h"
 #include "robot/robot_model.h"
+#include "plant/world_resolve.h"
 #include "robot/scene_loader.h"
+#include "robot/world_scene.h"
+#include "scenario/scenario_poses.h"
 
 namespace pmvs {
 namespace {
@@ -78,6 +81,35 @@ std::vector<WorldPerturbationState> TraceWorldPerturbations(const Scenario& s,
     trace.push_back(StateOf(world.m, world.d));
   }
   return trace;
+}
+
+std::vector<double> ProbeWorld(const Scenario& s) {
+  const Scenario r = ResolveWorld(s);
+  const Scene scene = LoadSceneOnly(r);
+  const mjModel* m = scene.model.get();
+  const mjData* d = scene.data.get();
+  std::vector<double> out = {r.desired.depth_m, m->vis.map.znear * m->stat.extent,
+                             m->vis.map.zfar * m->stat.extent};
+  for (int i = 0; i < 3; ++i) out.push_back(r.target.position_m[i]);
+  for (int i = 0; i < 3; ++i) out.push_back(r.target.rotation_deg[i]);
+  for (int g = 0; g < m->ngeom; ++g) {
+    out.push_back(m->geom_type[g]);
+    out.push_back(m->geom_matid[g]);
+    for (int i = 0; i < 3; ++i) out.push_back(m->geom_size[3 * g + i]);
+    for (int i = 0; i < 3; ++i) out.push_back(m->geom_pos[3 * g + i]);
+  }
+  out.insert(out.end(), m->mesh_vert, m->mesh_vert + 3 * m->nmeshvert);
+  out.insert(out.end(), m->mesh_texcoord, m->mesh_texcoord + 2 * m->nmeshtexvert);
+  std::uint64_t texture = 0;
+  for (int i = 0; i < m->ntexdata; ++i) texture = texture * 31 + m->tex_rgb[i];
+  out.push_back(static_cast<double>(texture % (1ull << 52)));
+  const int cam = mj_name2id(m, mjOBJ_CAMERA, "pmvs_overview");
+  if (cam >= 0) out.insert(out.end(), m->cam_pos + 3 * cam, m->cam_pos + 3 * cam + 3);
+  const int robot = RobotRootBody(m, scene.site_id);
+  const double aspect = static_cast<double>(r.camera.width) / r.camera.height;
+  for (const Eigen::Isometry3d& pose : {DesiredCameraWorldPose(r), InitialCameraWorldPose(r)})
+    out.push_back(NearestInView(m, d, pose, r.camera.fovy_deg, aspect, robot));
+  return out;
 }
 
 }  // namespace pmvs
