@@ -15,6 +15,7 @@
 #include "plant/mujoco_probe.h"
 #include "plant/servo_plant.h"
 #include "robot/robot_names.h"
+#include "robot/target_surface.h"
 #include "scenario/scenario.h"
 #include "scenario/scenario_poses.h"
 
@@ -174,6 +175,31 @@ std::string WorldPerturbationHash() {
   return h.Hex();
 }
 
+// Every target shape at its default keys (docs/3d_scenes.md), without MuJoCo: the mesh the scene
+// loader puts in place of the plane's slab (vertices, normals, texture coordinates, faces and the
+// floor's depth), and the surface point and offset that the plane_crossed rule and the checks read,
+// on a grid over the 0.4 m target.
+std::string ShapesHash() {
+  const double w = 0.4, h = 0.4;
+  Hash hash;
+  for (const auto& [name, kind] : TargetShapeNames()) {
+    TargetShape s;
+    s.kind = kind;
+    hash.Add(name);
+    const TargetMeshText m = TargetMesh(s, w, h);
+    for (const std::string* t : {&m.vertex, &m.normal, &m.texcoord, &m.face}) hash.Add(*t);
+    hash.Add(m.min_z);
+    for (int j = 0; j <= 8; ++j)
+      for (int i = 0; i <= 8; ++i) {
+        const double x = w * (i / 8.0 - 0.5), y = h * (j / 8.0 - 0.5);
+        const Eigen::Vector3d p = SurfacePoint(s, w, h, x, y);
+        for (int k = 0; k < 3; ++k) hash.Add(p(k));
+        hash.Add(SurfaceOffset(s, w, h, p + Eigen::Vector3d(0.01, -0.02, 0.05)));
+      }
+  }
+  return hash.Hex();
+}
+
 }  // namespace
 
 nlohmann::json BehaviourFingerprint() {
@@ -195,6 +221,7 @@ nlohmann::json BehaviourFingerprint() {
   }
   entries["robot:raycast"] = RaycastHash();
   entries["world"] = WorldPerturbationHash();
+  entries["scene:shapes"] = ShapesHash();
   return {{"version", kVersion}, {"entries", entries}};
 }
 

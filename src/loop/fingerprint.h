@@ -12,6 +12,9 @@
 //                    camera poses, joints and twist tracking
 //   robot:raycast    the ray-cast plant with its fast renderer (core/plane_raster.h): its images
 //                    and poses under a fixed twist sequence
+//   world            the world-side perturbations written into the MuJoCo model over 3 s
+//   scene:shapes     every target shape's mesh, surface points and offsets (robot/target_surface.h),
+//                    without rendering: what the non-planar scenes' results depend on
 // Numbers are hashed at 9 significant digits, so that the last bits of a libm call cannot move it;
 // `pmvs fingerprint` runs it with the scalar kernels (the moment kernels of every SIMD set are
 // bit-identical, core/simd_dispatch.h, but the dense laws' AVX2 filters round differently).
