@@ -114,8 +114,8 @@ set_tests_properties(loop_mujoco_check_finds_mujoco PROPERTIES
 set_tests_properties(loop_includes_no_mujoco loop_mujoco_check_finds_mujoco PROPERTIES LABELS "unit")
 
 # tests/python: pytest tests of the report code (scripts/pmvs_report, scripts/campaign_plot.py)
-# with Debian's python3-pytest; and docs/results.md, regenerated from the committed results files
-# by scripts/results, must equal the committed one. Labels "unit;python".
+# with Debian's python3-pytest; and docs/results.md and docs/3d_scenes.md, regenerated from the
+# committed results files by scripts/results, must equal the committed ones. Labels "unit;python".
 add_test(NAME python_report_code
   COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
 add_test(NAME results_md_is_current COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/results --check)

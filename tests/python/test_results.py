@@ -70,3 +70,60 @@ def test_values_substitute_and_unknown_names_fail():
         R.render("{{value no_such_value}}", data)
     with pytest.raises(SystemExit):
         R.render("{{table no_such_table}}", data)
+
+
+@pytest.mark.parametrize("key", ["relief", "scenes"])
+def test_shape_tables_counts_come_from_the_summaries(key):
+    # docs/3d_scenes.md's tables (scripts/results_shapes.py): a row per law and depth, a column per
+    # scene, each cell's successes/runs that scene's by_law entry.
+    S = R.results_shapes
+    data = R.load()
+    zstar = S.zstar_m(R.ROOT)
+    scenes, laws, cells = S.grid(data, key, zstar)
+    lines = R.TABLES["relief_sweep" if key == "relief" else "scenes_3d"](data).split("\n")
+    assert lines[0].split(" | ")[2:] == scenes[:-1] + [scenes[-1] + " |"]
+    assert len(lines) == 2 + len({(l, d) for (_, l, d) in cells})
+    for line in lines[2:]:
+        parts = [p.strip() for p in line.strip("|").split("|")]
+        law, depth = parts[0], parts[1].strip("`")
+        for scene, text in zip(scenes, parts[2:]):
+            e = cells.get((scene, law, depth))
+            assert text == "-" if e is None else text.startswith(
+                "%d/%d" % (e["successes"], e["runs"])), (law, depth, scene)
+
+
+def test_the_relief_at_zero_is_paired_with_the_plane_shape_pose_for_pose():
+    S = R.results_shapes
+    data = R.load()
+    poses = data["relief"]["config"]["sampler"]
+    n = poses["shells"] * poses["per_shell"]
+    pairs = S.flat_pairs(data)
+    assert {(law, depth) for law, depth, _ in pairs} == {
+        (law, depth) for law in data["relief"]["config"]["laws"] for depth in ("plane", "current")}
+    for law, depth, ps in pairs:
+        assert [f["pose"] for f, _ in ps] == [z["pose"] for _, z in ps] == [str(i) for i in range(n)]
+        assert all((f["dT_x_m"], f["dR_z_deg"]) == (z["dT_x_m"], z["dR_z_deg"]) for f, z in ps)
+
+
+def test_the_amplitude_plot_reads_every_relief_variant(tmp_path):
+    # scripts/relief_plot.py: a curve per law and depth with a point per amplitude, the rates
+    # summary.json's; the plane shape's rates apart; the PNG written into the folder it is given.
+    import json
+    import shutil
+    import relief_plot
+    S = R.results_shapes
+    folder = os.path.join(ROOT, S.RELIEF)
+    with open(os.path.join(folder, "summary.json")) as f:
+        summary = json.load(f)
+    relief, flat = relief_plot.curves(summary, S.zstar_m(ROOT))
+    laws = summary["config"]["laws"]
+    assert set(relief) == {(l, d) for l in laws for d in S.DEPTHS}
+    assert set(flat) == {(l, d) for l in laws for d in ("plane", "current")}
+    rate = {(e["law"], e["variant"]): e["success_rate"] for e in summary["by_law"]}
+    for (law, depth), pts in relief.items():
+        assert [a for a, _ in pts] == [0, 2, 5, 10, 20]
+        assert [r for _, r in pts] == [rate[(law, "relief_%g_%s" % (a, depth))] for a, _ in pts]
+    for name in ("summary.json", "results.csv"):
+        shutil.copy(os.path.join(folder, name), tmp_path)
+    out = relief_plot.write(str(tmp_path))
+    assert out == os.path.join(str(tmp_path), "success_vs_amplitude.png") and os.path.getsize(out) > 0
