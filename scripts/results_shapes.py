@@ -3,12 +3,16 @@ scripts/3d_scenes_template.md): every law on the non-planar targets, from
   docs/relief_sweep/  pmvs campaign scenarios/campaigns/relief_sweep.yaml (the relief at 0-20 % of
                       Z*, and the plane shape), summary.json and results.csv
   docs/scenes_3d/     pmvs campaign scenarios/campaigns/scenes_3d.yaml (blocks, folds, cylinder)
+  docs/worlds_3d/     pmvs campaign scenarios/campaigns/worlds_3d.yaml (the torus world)
+  docs/rgbd_3d/       pmvs campaign scenarios/campaigns/rgbd_3d.yaml (dom under the RGB-D faults)
 A variant's scene and depth model are read from its `set` in the campaign's config, never from its
 name. Medians are of the successes, as summary.json gives them."""
 import os
 
 RELIEF = "docs/relief_sweep"
 SCENES = "docs/scenes_3d"
+WORLDS = "docs/worlds_3d"
+RGBD = "docs/rgbd_3d"
 CD_RESULTS = "docs/convergence_domain/results.csv"
 DEPTHS = ["plane", "desired", "current"]
 POSE_KEYS = ("dT_x_m", "dT_y_m", "dT_z_m", "dR_x_deg", "dR_y_deg", "dR_z_deg")
@@ -17,7 +21,8 @@ POSE_KEYS = ("dT_x_m", "dT_y_m", "dT_z_m", "dR_x_deg", "dR_y_deg", "dR_z_deg")
 def load(root, read_csv, read_json):
     """The two campaigns, as scripts/results' data keys (absent folders are left out)."""
     data = {}
-    for key, folder in (("relief", RELIEF), ("scenes", SCENES)):
+    for key, folder in (("relief", RELIEF), ("scenes", SCENES), ("worlds", WORLDS),
+                        ("rgbd", RGBD)):
         if os.path.exists(os.path.join(root, folder, "summary.json")):
             data[key] = read_json(folder + "/summary.json")
             data[key + "_rows"] = read_csv(folder + "/results.csv")
@@ -48,6 +53,8 @@ def zstar_m(root):
 def scene_of(campaign, variant, zstar):
     """(sort key, label) of a variant's scene."""
     s = settings(campaign, variant)
+    if "worlds/" in s.get("scene", ""):
+        return (6, 0), "world `%s`" % os.path.basename(s["scene"])
     kind = s.get("target.shape.kind", "plane")
     if kind == "plane":
         return (0, -1.0), "plane shape"
@@ -122,7 +129,7 @@ def table_summary(data, zstar, markdown):
     """Per scene: the best law and depth, every law's successes summed per depth, and the laws
     that current and desired change against plane."""
     rows = []
-    for key in ("relief", "scenes"):
+    for key in ("relief", "scenes", "worlds"):
         scenes, laws, cells = grid(data, key, zstar)
         for s in scenes:
             mine = {k: e for k, e in cells.items() if k[0] == s}
@@ -259,7 +266,7 @@ def current_same(data, law_filter):
 
 def values(data, root, read_csv):
     v = {}
-    for key in ("relief", "scenes"):
+    for key in ("relief", "scenes", "worlds", "rgbd"):
         c = data[key]
         v["%s_runs" % key] = "%d" % c["runs_done"]
         v["%s_run_wall_s" % key] = "%.0f" % c["sum_of_run_wall_s"]
@@ -307,6 +314,20 @@ def values(data, root, read_csv):
     return v
 
 
+def table_rgbd(data, zstar, markdown):
+    """Per scene and depth-sensor setting (perturbations.depth_sensor of the variant's set, none
+    for the clean render): each law's successes, median error and iterations."""
+    c = data["rgbd"]
+    rows = []
+    for e in sorted(c["by_law"], key=lambda e: scene_of(c, e["variant"], zstar)[0]):
+        sensor = settings(c, e["variant"]).get("perturbations.depth_sensor", "")
+        rows.append([scene_of(c, e["variant"], zstar)[1], e["law"],
+                     "`%s`" % sensor.strip('"') if sensor else "clean", cell(e)])
+    cols = [(h, (lambda i: lambda r: r[i])(i)) for i, h in enumerate(
+        ["scene", "law", "perturbations.depth_sensor", "successes, median error, iterations"])]
+    return markdown(cols, rows)
+
+
 def tables(markdown, root):
     zstar = zstar_m(root)
     return {
@@ -315,4 +336,6 @@ def tables(markdown, root):
         "shapes_summary": lambda d: table_summary(d, zstar, markdown),
         "relief_flat_pairs": lambda d: table_flat_pairs(d, markdown),
         "relief_flat_differences": lambda d: table_flat_differences(d, markdown),
+        "worlds_3d": lambda d: table_grid(d, "worlds", zstar, markdown),
+        "rgbd_3d": lambda d: table_rgbd(d, zstar, markdown),
     }
