@@ -191,7 +191,7 @@ std::string WorldsHash() {
 
 // perturbations.depth_sensor on a fixed depth map: a plane turned 40 degrees with a box 5 cm
 // proud of it, over three frames (noise, quantisation, edges, grazing incidence,
-// misregistration, latency), through the perturbation engine as the session applies it.
+// misregistration, latency), through the perturbation engine, as a servo run applies it.
 std::string DepthSensorHash() {
   const Scenario s = LoadDefaultScenario(
       {"camera.width=96", "camera.height=72",
