@@ -5,6 +5,7 @@ scripts/3d_scenes_template.md): every law on the non-planar targets, from
   docs/scenes_3d/     pmvs campaign scenarios/campaigns/scenes_3d.yaml (blocks, folds, cylinder)
   docs/worlds_3d/     pmvs campaign scenarios/campaigns/worlds_3d.yaml (the torus world)
   docs/rgbd_3d/       pmvs campaign scenarios/campaigns/rgbd_3d.yaml (dom under the RGB-D faults)
+  docs/relief_gantry/ pmvs campaign scenarios/campaigns/relief_gantry.yaml (the relief, gantry)
 A variant's scene and depth model are read from its `set` in the campaign's config, never from its
 name. Medians are of the successes, as summary.json gives them."""
 import os
@@ -13,6 +14,7 @@ RELIEF = "docs/relief_sweep"
 SCENES = "docs/scenes_3d"
 WORLDS = "docs/worlds_3d"
 RGBD = "docs/rgbd_3d"
+GANTRY = "docs/relief_gantry"
 CD_RESULTS = "docs/convergence_domain/results.csv"
 DEPTHS = ["plane", "desired", "current"]
 POSE_KEYS = ("dT_x_m", "dT_y_m", "dT_z_m", "dR_x_deg", "dR_y_deg", "dR_z_deg")
@@ -22,7 +24,7 @@ def load(root, read_csv, read_json):
     """The two campaigns, as scripts/results' data keys (absent folders are left out)."""
     data = {}
     for key, folder in (("relief", RELIEF), ("scenes", SCENES), ("worlds", WORLDS),
-                        ("rgbd", RGBD)):
+                        ("rgbd", RGBD), ("gantry", GANTRY)):
         if os.path.exists(os.path.join(root, folder, "summary.json")):
             data[key] = read_json(folder + "/summary.json")
             data[key + "_rows"] = read_csv(folder + "/results.csv")
@@ -266,7 +268,7 @@ def current_same(data, law_filter):
 
 def values(data, root, read_csv):
     v = {}
-    for key in ("relief", "scenes", "worlds", "rgbd"):
+    for key in ("relief", "scenes", "worlds", "rgbd", "gantry"):
         c = data[key]
         v["%s_runs" % key] = "%d" % c["runs_done"]
         v["%s_run_wall_s" % key] = "%.0f" % c["sum_of_run_wall_s"]
@@ -309,6 +311,20 @@ def values(data, root, read_csv):
             most[scene] = max(most.get(scene, 0), abs(e["successes"] - flat[e["law"]]))
     for scene, n in most.items():
         v["most_off_flat_" + scene] = "%d" % n
+    # The gantry's verdicts against the free camera's (relief_sweep) from the same poses, and the
+    # causes the counterfactual attribution gives the gantry's failures.
+    sweep = rows_by(data, "relief")
+    same = n = 0
+    causes = {}
+    for r in data["gantry_rows"]:
+        f = sweep.get((r["variant"], r["law"], r["pose"]))
+        if f:
+            n += 1
+            same += f["success"] == r["success"]
+        if r["success"] != "1":
+            causes[r["cause"]] = causes.get(r["cause"], 0) + 1
+    v["gantry_same_as_free"] = "%d of %d" % (same, n)
+    v["gantry_causes"] = ", ".join("%s %d" % kv for kv in sorted(causes.items()))
     pairs = [x for _, _, ps in flat_pairs(data) for x in ps]
     v["flat_same"] = "%d of %d" % (sum(f["success"] == z["success"] for f, z in pairs), len(pairs))
     return v
@@ -338,4 +354,5 @@ def tables(markdown, root):
         "relief_flat_differences": lambda d: table_flat_differences(d, markdown),
         "worlds_3d": lambda d: table_grid(d, "worlds", zstar, markdown),
         "rgbd_3d": lambda d: table_rgbd(d, zstar, markdown),
+        "relief_gantry": lambda d: table_grid(d, "gantry", zstar, markdown),
     }

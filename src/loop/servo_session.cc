@@ -69,7 +69,8 @@ struct TaughtView {
 
 struct ServoSession::State {
   State(const Scenario& s, const RunOptions& o, std::unique_ptr<ServoPlant> kept = nullptr)
-      : sc(ResolveWorld(s)),
+      : given(s),
+        sc(ResolveWorld(s)),
         opt(Effective(o)),
         lock(LockOutput(OutDir(sc, opt), opt)),
         dir(opt.write_files ? RunRecorder::CheckOutput(OutDir(sc, opt), opt,
@@ -82,7 +83,10 @@ struct ServoSession::State {
         windows(MakeStopWindows(sc.servo.stop, LawGain(*law, sc.servo), 1.0 / sc.camera.rate_hz)),
         stop(sc.servo, windows) {}
 
-  const Scenario sc;  // copies: a session outlives its caller's arguments
+  // Copies: a session outlives its caller's arguments. `given` as the caller gave it (a reset
+  // compares it), `sc` with a world resolved to the pose convention (plant/world_resolve.h).
+  const Scenario given;
+  const Scenario sc;
   const RunOptions opt;
   std::unique_ptr<OutputLock> lock;  // held until the run ends
   std::string dir;
@@ -331,7 +335,7 @@ ServoSession::ServoSession(const Scenario& sc, const RunOptions& opt)
 
 void ServoSession::Reset(const Scenario& sc, const RunOptions& opt) {
   Finish();
-  const nlohmann::json before = ToJson(r_->sc), after = ToJson(sc);
+  const nlohmann::json before = ToJson(r_->given), after = ToJson(sc);
   if (WorldKeys(before) != WorldKeys(after)) {
     throw InputError("a reset keeps the world: scene, texture, camera, target, robot and physics "
                      "cannot change (make a new session)");

@@ -36,7 +36,7 @@ std::vector<WorldPerturbationState> TraceWorldPerturbations(const Scenario& s,
 // A world (docs/3d_scenes.md, "Any MJCF world") as the MuJoCo plant composes it, without a
 // renderer: the resolved scenario's Z* and target frame (plant/world_resolve.h), every geom's
 // type, size, position and material, every mesh vertex and texture coordinate, the textures'
-// bytes (folded as in WorldPerturbationState), the clip planes, the overview camera's pose, and
+// bytes (folded as in WorldPerturbationState), the clip planes, the overview camera's position, and
 // the nearest geometry in view (the stop rule) from the desired camera and from the initial one.
 std::vector<double> ProbeWorld(const Scenario& s);
 

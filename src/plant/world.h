@@ -19,7 +19,9 @@ class PlantWorld {
   virtual const Eigen::Isometry3d& world_T_target() const = 0;
   // The distance (metres, positive on the textured side) of the optical centre from the target's
   // surface, given the camera's pose camera_T_target: the stop rule plane_crossed reads it. The
-  // plane's by default; a plant with target.shape the surface's (robot/target_surface.h).
+  // plane's by default; a plant with target.shape the surface's (robot/target_surface.h); in a
+  // world, the nearest geometry in the camera's view (robot/world_scene.h, NearestInView), from
+  // the plant's own camera pose.
   virtual double SurfaceDistance(const Eigen::Isometry3d& camera_T_target) const {
     // The CV target frame has z into the target, so the camera sits at negative z.
     return -camera_T_target.inverse().translation().z();

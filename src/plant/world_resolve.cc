@@ -37,7 +37,18 @@ Scenario ResolveWorld(const Scenario& s) {
   // world_T_target (CV frame) = world_T_desired * desired_T_target; the body frame is its flip.
   const Eigen::Isometry3d body = BodyToCvTarget(w_T_des * DesiredTargetPose(r));
   r.target.position_m = body.translation();
-  r.target.rotation_deg = AnglesXYZ(body.linear()) * (180.0 / M_PI);
+  const Eigen::Matrix3d& R = body.linear();
+  r.target.rotation_deg = AnglesXYZ(R) * (180.0 / M_PI);
+  if (std::abs(R(0, 2)) > 1 - 1e-9) {
+    // Gimbal lock of R = Rx Ry Rz (the target's normal along the world's x: a camera looking
+    // horizontally along x): ry = +-90 deg, and rx alone takes the turn, R(2,1) = sin rx,
+    // R(1,1) = cos rx.
+    r.target.rotation_deg = Eigen::Vector3d(std::atan2(R(2, 1), R(1, 1)),
+                                            std::copysign(M_PI / 2, R(0, 2)), 0) *
+                            (180.0 / M_PI);
+  }
+  if (!DesiredCameraWorldPose(r).isApprox(w_T_des, 1e-9))
+    throw SetupError(s.scene + ": the target frame does not give desired_camera's pose back");
 
   const Eigen::Isometry3d w_T_init = InitialCameraWorldPose(r);
   if (InsideGeometry(m, d, w_T_init.translation(), robot))

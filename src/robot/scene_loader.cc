@@ -1,6 +1,7 @@
 #include "robot/scene_loader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -166,19 +167,34 @@ ModelPtr CompileInMemory(const std::string& xml, const std::string& path, std::s
 }
 
 // The world `path` with the robot model's file and the occluder slots (robot/world_scene.h).
-ModelPtr CompileWorld(const SceneOptions& options, std::string* warning) {
+ModelPtr CompileWorld(const SceneOptions& options, const std::string& xml, std::string* warning) {
   const std::string& path = options.scene_path;
   if (options.target_shape.kind != TargetShapeKind::kPlane)
     throw InputError(path + ": target.shape.kind shapes pmvs's own target; a world (a scene "
                      "without target_body) brings its own geometry");
+  // A world's <compiler> holds for the robot too (MuJoCo reads every <compiler> first, the last
+  // one winning): the robot files' angles are degrees.
+  if (xml.find("angle=\"radian\"") != std::string::npos ||
+      xml.find("angle='radian'") != std::string::npos)
+    throw InputError(path + ": <compiler angle=\"radian\"> would apply to pmvs's robot too; "
+                     "write the world's angles in degrees");
   const std::string robot = "pmvs-robot-" + options.robot_mjcf;
   const std::string slots = "pmvs-world-slots.xml";
   const std::string world = fs::path(path).filename().string();
-  if (world == robot || world == slots)
+  std::string lower = world;  // MuJoCo's VFS compares names without case
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (lower == robot || lower == slots)
     throw InputError(path + ": a world's file name must not be " + world);
-  return CompileInMemory(WorldWrapper(robot, slots, EscapeAttribute(world)), path, warning,
-                         {{robot, ReadText(ShareFile("models/" + options.robot_mjcf))},
-                          {slots, ReadText(ShareFile("models/world_slots.xml"))}});
+  try {
+    return CompileInMemory(WorldWrapper(robot, slots, EscapeAttribute(world)), path, warning,
+                           {{robot, ReadText(ShareFile("models/" + options.robot_mjcf))},
+                            {slots, ReadText(ShareFile("models/world_slots.xml"))}});
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    if (msg.find("repeated name") == std::string::npos) throw;
+    throw InputError(msg + " (a world must not reuse a name of pmvs's robot, " +
+                     options.robot_mjcf + ", or of models/world_slots.xml)");
+  }
 }
 
 Scene Finish(Scene scene, const SceneOptions& options);
@@ -219,8 +235,9 @@ Scene LoadScene(const SceneOptions& options) {
   std::string xml = ReadText(path);
   if (!(options.target_width > 0)) throw InputError("target width must be positive");
   Scene scene;
+  if (xml.empty()) throw InputError("scene file " + path + " is empty");
   if (IsWorldText(xml)) {
-    scene.model = CompileWorld(options, &scene.compile_warning);
+    scene.model = CompileWorld(options, xml, &scene.compile_warning);
     scene.world = true;
     return Finish(std::move(scene), options);
   }

@@ -49,7 +49,7 @@ struct Scene {
   double target_width = 0, target_height = 0;  // metres
   std::string compile_warning;  // MuJoCo's compiler warning text, empty when there was none
   // A world (robot/world_scene.h): any MJCF file without target_body, with the robot added, and
-  // its desired camera (world_T_camera, CV frame); target_width/height are left as given.
+  // its desired camera (world_T_camera, CV frame); target_width/height are 0 (no pmvs target).
   bool world = false;
   std::optional<Eigen::Isometry3d> desired_camera;
 };

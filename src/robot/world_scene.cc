@@ -1,6 +1,7 @@
 #include "robot/world_scene.h"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "robot/camera_pose.h"
@@ -17,6 +18,15 @@ Eigen::Vector3d ViewRay(const Eigen::Isometry3d& world_T_camera, double fovy_deg
 }
 
 constexpr int kGrid = 5;  // rays per side of the view grid
+// The geom groups MuJoCo renders by default (mjv_defaultOption: 0, 1 and 2): a world's collision
+// geoms, often in group 3, are not what the camera sees.
+constexpr mjtByte kRenderedGroups[mjNGROUP] = {1, 1, 1, 0, 0, 0};
+
+// The occluder slots of models/world_slots.xml, which pass through the view.
+bool OccluderSlot(const mjModel* m, int body) {
+  const char* name = mj_id2name(m, mjOBJ_BODY, body);
+  return name != nullptr && std::strncmp(name, "occluder", 8) == 0 && m->body_mocapid[body] >= 0;
+}
 
 }  // namespace
 
@@ -39,16 +49,16 @@ std::optional<Eigen::Isometry3d> DesiredCameraPose(const mjModel* m, const mjDat
 
 double RayDistance(const mjModel* m, const mjData* d, const Eigen::Vector3d& origin,
                    const Eigen::Vector3d& direction, int exclude, int* geom) {
-  // mj_ray excludes one body only: a hit on the robot, or on a mocap body (the occluder slots,
-  // which pass through the view), is stepped over and the ray cast again from just beyond it.
+  // mj_ray excludes one body only: a hit on the robot, or on an occluder slot (which passes
+  // through the view), is stepped over and the ray cast again from just beyond it.
   Eigen::Vector3d p = origin;
   double travelled = 0;
   for (int tries = 0; tries < 16; ++tries) {
     int g = -1;
-    const mjtNum x = mj_ray(m, d, p.data(), direction.data(), nullptr, 1, -1, &g);
+    const mjtNum x = mj_ray(m, d, p.data(), direction.data(), kRenderedGroups, 1, -1, &g);
     if (g < 0 || x < 0) break;
     const int body = m->geom_bodyid[g];
-    if (m->body_rootid[body] != exclude && m->body_mocapid[body] < 0) {
+    if (m->body_rootid[body] != exclude && !OccluderSlot(m, body)) {
       if (geom != nullptr) *geom = g;
       return travelled + x;
     }
@@ -122,9 +132,12 @@ void AimOverview(mjModel* m, const mjData* d, const Eigen::Isometry3d& world_T_d
   const double a = 40 * M_PI / 180;
   const Eigen::Vector3d eye = p + 2.5 * z * (-std::cos(a) * axis + std::sin(a) * up);
   const Eigen::Vector3d forward = (p - eye).normalized();
-  const Eigen::Vector3d side = forward.cross(Eigen::Vector3d::UnitZ());
-  const Eigen::Vector3d x =
-      side.norm() > 1e-6 ? side.normalized() : Eigen::Vector3d(world_T_desired.linear().col(0));
+  Eigen::Vector3d side = forward.cross(Eigen::Vector3d::UnitZ());
+  if (side.norm() < 1e-6) {  // looking straight down: the desired camera's x, made square to it
+    side = world_T_desired.linear().col(0);
+    side -= side.dot(forward) * forward;
+  }
+  const Eigen::Vector3d x = side.normalized();
   Eigen::Matrix3d R;  // a MuJoCo camera: x right, y up, looking along -z
   R.col(0) = x;
   R.col(2) = -forward;

@@ -15,8 +15,8 @@
 namespace pmvs {
 
 // The MJCF text that composes the world `world_file` (a name in the model's folder) with the
-// robot model's file and the occluder slots, each included under the given name (each already
-// escaped as the text of an XML attribute).
+// robot model's file and the occluder slots, each included under the given name (world_file
+// escaped as the text of an XML attribute; the other two are pmvs's own names).
 std::string WorldWrapper(const std::string& robot_name, const std::string& slots_name,
                          const std::string& world_file);
 
@@ -26,8 +26,8 @@ std::string WorldWrapper(const std::string& robot_name, const std::string& slots
 std::optional<Eigen::Isometry3d> DesiredCameraPose(const mjModel* m, const mjData* d);
 
 // The nearest hit of the ray from `origin` along the unit `direction` (world frame) with the
-// world's geometry, ignoring the geoms of body `exclude` and of its descendants (the robot that
-// carries the camera) and those of mocap bodies (the occluders); -1 when it hits nothing. `geom` receives the geom hit (-1 for none).
+// world's geometry, as rendered (geom groups 0 to 2), ignoring the geoms of body `exclude` and of
+// its descendants (the robot's moving part) and the occluder slots; -1 when it hits nothing. `geom` receives the geom hit (-1 for none).
 double RayDistance(const mjModel* m, const mjData* d, const Eigen::Vector3d& origin,
                    const Eigen::Vector3d& direction, int exclude, int* geom = nullptr);
 
@@ -52,7 +52,8 @@ bool TextureInView(const mjModel* m, const mjData* d, const Eigen::Isometry3d& w
 void AimOverview(mjModel* m, const mjData* d, const Eigen::Isometry3d& world_T_desired, int exclude);
 
 // The robot's root body: the body that carries `site` whose parent is the world (the free
-// camera's rig, the gantry's base); what the ray casts above exclude.
+// camera's rig, the gantry's x carriage); what the ray casts above exclude. The gantry's fixed
+// portal (posts and rails, world geoms 2.5 m out) is not excluded: a world seen past it sees it.
 int RobotRootBody(const mjModel* m, int site);
 
 }  // namespace pmvs

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "loop/servo_run.h"
+#include "loop/servo_session.h"
 #include "plant/servo_plant.h"
 #include "plant/world_resolve.h"
 #include "scenario/scenario.h"
@@ -146,6 +147,51 @@ TEST(WorldScene, AUsersOwnWorldIsServoedToItsDesiredCamera) {
   site.translation() = Eigen::Vector3d(1, 0.26, 0.66);
   EXPECT_LT((DesiredCameraWorldPose(resolved).matrix() - site.matrix()).cwiseAbs().maxCoeff(),
             1e-9);
+}
+
+// A session in a world resets to another initial pose in the same world (the reset compares the
+// scenarios as given, not as resolved).
+TEST(WorldScene, ASessionInAWorldResets) {
+  RunOptions o;
+  o.write_files = false;
+  o.progress = false;
+  ServoSession session(Torus({"servo.law=pgm", "initial.translation_m=[0.01,0,0.02]"}), o);
+  for (int i = 0; i < 3 && !session.done(); ++i) session.Step(Vector6d::Zero());
+  EXPECT_NO_THROW(session.Reset(Torus({"servo.law=pgm", "initial.translation_m=[-0.02,0.01,0]"}), o));
+  EXPECT_FALSE(session.done());
+}
+
+// A desired camera looking horizontally along world +x at a wall: the target frame's normal is
+// the world's x, where R = Rx Ry Rz has its gimbal lock; the desired pose is still the site's. A
+// collision box in geom group 3 (not rendered) stands in front of the wall, and Z* is measured to
+// the wall, as the camera sees it.
+TEST(WorldScene, AHorizontalDesiredCameraAndAnUnrenderedGeom) {
+  const std::string dir = test::ScratchDir("wall_world");
+  std::filesystem::copy_file(test::SourcePath("textures/natural.png"), dir + "/wall.png",
+                             std::filesystem::copy_options::overwrite_existing);
+  std::ofstream(dir + "/wall.xml") << R"(<mujoco model="wall">
+  <asset>
+    <texture name="wall" type="2d" file="wall.png"/>
+    <material name="wall" texture="wall"/>
+  </asset>
+  <worldbody>
+    <light directional="true" dir="1 0 0"/>
+    <geom name="wall" type="box" size="0.01 0.5 0.5" pos="1.5 0 1" material="wall"/>
+    <geom name="collider" type="box" size="0.05 0.05 0.05" pos="1 0 1" group="3"/>
+    <site name="desired_camera" pos="0.7 0 1" xyaxes="0 -1 0 0 0 1"/>
+  </worldbody>
+</mujoco>
+)";
+  const Scenario sc = ResolveWorld(LoadDefaultScenario(
+      {"scene=" + dir + "/wall.xml", "robot.model=free_camera", "camera.width=160",
+       "camera.height=120", "initial.translation_m=[0,0,0]", "initial.rotation_deg=[0,0,0]"}));
+  EXPECT_NEAR(sc.desired.depth_m, 0.79, 1e-9);  // to the wall's face at x = 1.49
+  Eigen::Isometry3d site = Eigen::Isometry3d::Identity();
+  site.linear().col(0) = Eigen::Vector3d(0, -1, 0);  // CV x: the MuJoCo camera's x
+  site.linear().col(1) = Eigen::Vector3d(0, 0, -1);  // CV y: minus its y
+  site.linear().col(2) = Eigen::Vector3d(1, 0, 0);   // CV z: minus its z, looking along +x
+  site.translation() = Eigen::Vector3d(0.7, 0, 1);
+  EXPECT_LT((DesiredCameraWorldPose(sc).matrix() - site.matrix()).cwiseAbs().maxCoeff(), 1e-9);
 }
 
 }  // namespace
