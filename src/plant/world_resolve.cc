@@ -21,6 +21,8 @@ Scenario ResolveWorld(const Scenario& s) {
   const int robot = RobotRootBody(m, scene.site_id);
   const Eigen::Isometry3d w_T_des = *scene.desired_camera;
   const double aspect = static_cast<double>(s.camera.width) / s.camera.height;
+  if (InsideGeometry(m, d, w_T_des.translation(), robot))
+    throw InputError(s.scene + ": desired_camera is inside the world's geometry");
   const double z = RayDistance(m, d, w_T_des.translation(), w_T_des.linear().col(2), robot);
   if (!(z > 0))
     throw InputError(s.scene + ": desired_camera's optical axis meets no geometry");

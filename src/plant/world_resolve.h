@@ -11,7 +11,7 @@ namespace pmvs {
 // from desired_camera along its optical axis to the first geometry; target.position_m and
 // target.rotation_deg become the pose of the target frame there (turned about the axis by
 // desired.rotation_deg), so that the desired pose is desired_camera's. Throws InputError, naming
-// the scene file, for a world whose desired camera is missing or sees no geometry on its axis or
+// the scene file, for a world whose desired camera is missing, inside a geom, or sees no geometry on its axis or
 // no texture in its view, or whose initial camera is inside a geom or nearer to the geometry in
 // its view than servo.stop.min_plane_distance_m; and for robot.model raycast, which renders the
 // plane only.
