@@ -141,9 +141,9 @@ DomBasis Truncated(const DomBasis& b, int order) {
 
 class DomLaw : public ServoLaw {
  public:
-  explicit DomLaw(const ServoConfig& c)
+  DomLaw(const ServoShared& c, const DomParams& p)
       : config_(c),
-        p_(c.law_params.Get<DomParams>()),
+        p_(p),
         mask_(DofMask(c.dof)),
         family_(p_.family),
         interaction_(c.interaction.value_or(Interaction::kMean)) {}
@@ -286,7 +286,7 @@ class DomLaw : public ServoLaw {
   bool inverted() const { return p_.polarity == DomPolarity::kInverted; }
   const GrayImage& features_star() const { return inverted() ? desired_features_ : desired_; }
 
-  ServoConfig config_;
+  ServoShared config_;
   DomParams p_;
   std::array<bool, 6> mask_;
   DomFamily family_;
@@ -310,7 +310,7 @@ class DomLaw : public ServoLaw {
 std::unique_ptr<LawParams> DomLawParams() { return std::make_unique<LawParamsOf<DomParams>>(); }
 
 std::unique_ptr<ServoLaw> MakeDomLaw(const ServoConfig& config) {
-  return std::make_unique<DomLaw>(config);
+  return std::make_unique<DomLaw>(config, config.law_params.Get<DomParams>());
 }
 
 }  // namespace pmvs

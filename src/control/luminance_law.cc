@@ -52,7 +52,7 @@ void Fields(FieldVisitor& v, LuminanceParams& c) {
 
 class LuminanceLaw : public ServoLaw {
  public:
-  explicit LuminanceLaw(const ServoConfig& c);
+  LuminanceLaw(const ServoShared& c, const LuminanceParams& p);
   void Teach(const GrayImage& desired, const Intrinsics& k, const TaughtDepth& depth) override;
   ServoCommand Step(const ServoFrame& f) override;
   std::vector<std::string> FeatureNames() const override { return {}; }
@@ -66,7 +66,7 @@ class LuminanceLaw : public ServoLaw {
   // L at the desired image with the depth of servo.depth (servo_law.h, DesiredImageDepth).
   void DesiredJacobian();
 
-  ServoConfig config_;
+  ServoShared config_;
   LuminanceParams p_;
   std::array<bool, 6> mask_;
   Eigen::VectorXd s_star_;
@@ -78,8 +78,8 @@ class LuminanceLaw : public ServoLaw {
   DepthImage desired_depth_;  // servo.depth desired or mean
 };
 
-LuminanceLaw::LuminanceLaw(const ServoConfig& c)
-    : config_(c), p_(c.law_params.Get<LuminanceParams>()), mask_(DofMask(c.dof)) {}
+LuminanceLaw::LuminanceLaw(const ServoShared& c, const LuminanceParams& p)
+    : config_(c), p_(p), mask_(DofMask(c.dof)) {}
 
 void LuminanceLaw::Teach(const GrayImage& desired, const Intrinsics& k, const TaughtDepth& depth) {
   desired_ = desired;
@@ -124,7 +124,7 @@ std::unique_ptr<LawParams> LuminanceLawParams() {
 }
 
 std::unique_ptr<ServoLaw> MakeLuminanceLaw(const ServoConfig& config) {
-  return std::make_unique<LuminanceLaw>(config);
+  return std::make_unique<LuminanceLaw>(config, config.law_params.Get<LuminanceParams>());
 }
 
 }  // namespace pmvs

@@ -53,9 +53,9 @@ void Fields(FieldVisitor& v, MomentParams& p) {
   v.Double("gain", p.gain, Positive());
 }
 
-MomentFeatureLaw::MomentFeatureLaw(const ServoConfig& c, double gain)
+MomentFeatureLaw::MomentFeatureLaw(const ServoShared& c, const MomentParams& p, double gain)
     : config_(c),
-      p_(c.law_params.Get<MomentParams>()),
+      p_(p),
       mask_(DofMask(c.dof)),
       gain_(gain),
       interaction_(c.interaction.value_or(Interaction::kDesired)) {

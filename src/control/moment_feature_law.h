@@ -41,7 +41,9 @@ class MomentFeatureLaw : public ServoLaw {
  public:
   // gain: the law's lambda (servo.moments.gain or servo.weighted.gain), unless the adaptive gain
   // is enabled.
-  MomentFeatureLaw(const ServoConfig& c, double gain);
+  // The shared keys, the moment features' block (servo.moments: alpha, black level, ...) and the
+  // law's gain.
+  MomentFeatureLaw(const ServoShared& c, const MomentParams& p, double gain);
   void Teach(const GrayImage& desired, const Intrinsics& k, const TaughtDepth& depth) final;
   ServoCommand Step(const ServoFrame& f) final;
   std::vector<std::string> FeatureNames() const final { return config_.features; }
@@ -71,11 +73,11 @@ class MomentFeatureLaw : public ServoLaw {
     return m(0, 0);
   }
 
-  const ServoConfig& config() const { return config_; }
+  const ServoShared& config() const { return config_; }
   double area_star() const { return area_star_; }
 
  private:
-  ServoConfig config_;
+  ServoShared config_;
   MomentParams p_;
   std::array<bool, 6> mask_;
   double gain_;

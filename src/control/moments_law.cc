@@ -8,8 +8,7 @@ namespace {
 
 class MomentsLaw : public MomentFeatureLaw {
  public:
-  explicit MomentsLaw(const ServoConfig& c)
-      : MomentFeatureLaw(c, c.law_params.Get<MomentParams>().gain) {}
+  MomentsLaw(const ServoShared& c, const MomentParams& p) : MomentFeatureLaw(c, p, p.gain) {}
 
  protected:
   Moments ImageMoments(const GrayImage& image, const Intrinsics& k) const override {
@@ -31,7 +30,7 @@ std::unique_ptr<LawParams> MomentsLawParams() {
 }
 
 std::unique_ptr<ServoLaw> MakeMomentsLaw(const ServoConfig& config) {
-  return std::make_unique<MomentsLaw>(config);
+  return std::make_unique<MomentsLaw>(config, config.law_params.Get<MomentParams>());
 }
 
 }  // namespace pmvs

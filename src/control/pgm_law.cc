@@ -78,9 +78,9 @@ void Fields(FieldVisitor& v, PgmParams& p) {
 
 class PgmLaw : public ServoLaw {
  public:
-  explicit PgmLaw(const ServoConfig& c)
+  PgmLaw(const ServoShared& c, const PgmParams& p)
       : config_(c),
-        p_(c.law_params.Get<PgmParams>()),
+        p_(p),
         mask_(DofMask(c.dof)),
         extended_(p_.spread == PgmSpread::kExtended),
         interaction_(c.interaction.value_or(Interaction::kDesired)) {}
@@ -192,7 +192,7 @@ class PgmLaw : public ServoLaw {
     H_ = J_.transpose() * J_;
   }
 
-  ServoConfig config_;
+  ServoShared config_;
   PgmParams p_;
   std::array<bool, 6> mask_;
   bool extended_;
@@ -219,7 +219,7 @@ class PgmLaw : public ServoLaw {
 std::unique_ptr<LawParams> PgmLawParams() { return std::make_unique<LawParamsOf<PgmParams>>(); }
 
 std::unique_ptr<ServoLaw> MakePgmLaw(const ServoConfig& config) {
-  return std::make_unique<PgmLaw>(config);
+  return std::make_unique<PgmLaw>(config, config.law_params.Get<PgmParams>());
 }
 
 }  // namespace pmvs

@@ -79,7 +79,10 @@ struct StopConfig {
   double growth_factor = 0;
 };
 
-struct ServoConfig {
+// What every law shares of the `servo` block: a law's class receives this and its own block
+// (control/law_params.h), never the other laws' blocks; its factory (law_list.inc) takes them
+// from ServoConfig.
+struct ServoShared {
   std::string law = "moments";  // a name in the control laws' registry (law_list.inc)
   std::vector<std::string> features = PaperFeatureNames();  // from the feature registry
   std::vector<std::string> dof = {"vx", "vy", "vz", "wx", "wy", "wz"};
@@ -92,7 +95,11 @@ struct ServoConfig {
   BorderConfig border;
   double lost_m00_fraction = 0.2;  // target lost when m00 < fraction * m00*
   StopConfig stop;
-  // The laws' own blocks, servo.<key> (law_list.inc): read with law_params.Get<TheirStruct>().
+};
+
+// The whole `servo` block: the shared keys and the laws' own blocks, servo.<key>
+// (law_list.inc), read with law_params.Get<TheirStruct>().
+struct ServoConfig : ServoShared {
   LawParamsSet law_params;
 };
 

@@ -37,9 +37,9 @@ void Fields(FieldVisitor& v, WeightedParams& w) {
 
 class WeightedMomentsLaw : public MomentFeatureLaw {
  public:
-  explicit WeightedMomentsLaw(const ServoConfig& c)
-      : MomentFeatureLaw(c, c.law_params.Get<WeightedParams>().gain),
-        p_(c.law_params.Get<WeightedParams>()) {}
+  // The moment features' block (servo.moments) and its own (servo.weighted).
+  WeightedMomentsLaw(const ServoShared& c, const MomentParams& moments, const WeightedParams& p)
+      : MomentFeatureLaw(c, moments, p.gain), p_(p) {}
 
   nlohmann::json Summary() const override {
     nlohmann::json j = MomentFeatureLaw::Summary();
@@ -83,7 +83,8 @@ std::unique_ptr<LawParams> WeightedMomentsLawParams() {
 }
 
 std::unique_ptr<ServoLaw> MakeWeightedMomentsLaw(const ServoConfig& config) {
-  return std::make_unique<WeightedMomentsLaw>(config);
+  return std::make_unique<WeightedMomentsLaw>(config, config.law_params.Get<MomentParams>(),
+                                              config.law_params.Get<WeightedParams>());
 }
 
 }  // namespace pmvs
