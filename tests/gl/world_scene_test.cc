@@ -30,6 +30,30 @@ double TorusDistance(const Eigen::Vector3d& p) {
   return std::hypot(q, p.z() - kr) - kr;
 }
 
+// A world written to a scratch folder of its own, beside a copy of textures/natural.png named
+// `texture`; returns the world file's path.
+std::string ScratchWorld(const char* folder, const std::string& file, const std::string& texture,
+                         const std::string& xml) {
+  const std::string dir = test::ScratchDir(folder);
+  std::filesystem::copy_file(test::SourcePath("textures/natural.png"), dir + "/" + texture,
+                             std::filesystem::copy_options::overwrite_existing);
+  std::ofstream(dir + "/" + file) << xml;
+  return dir + "/" + file;
+}
+
+// world_T_camera (CV frame) with rotation R and position t.
+Eigen::Isometry3d Pose(const Eigen::Matrix3d& R, const Eigen::Vector3d& t) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = R;
+  T.translation() = t;
+  return T;
+}
+
+// The largest entry of |A - B|.
+double Apart(const Eigen::Isometry3d& A, const Eigen::Isometry3d& B) {
+  return (A.matrix() - B.matrix()).cwiseAbs().maxCoeff();
+}
+
 Scenario Torus(std::vector<std::string> sets) {
   sets.insert(sets.begin(), {"scene=models/worlds/torus.xml", "robot.model=free_camera",
                              "camera.width=160", "camera.height=120"});
@@ -39,12 +63,11 @@ Scenario Torus(std::vector<std::string> sets) {
 TEST(WorldScene, TheDesiredPoseIsTheSitesAndZStarIsMeasuredOnTheAxis) {
   const Scenario sc = ResolveWorld(Torus({}));
   // The site: 0.8 m above the floor, looking down, image x along world +x (CV y = world -y).
-  Eigen::Isometry3d site = Eigen::Isometry3d::Identity();
-  site.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();
-  site.translation() = Eigen::Vector3d(0, 0, 0.8);
+  const Eigen::Isometry3d site =
+      Pose(Eigen::Vector3d(1, -1, -1).asDiagonal().toDenseMatrix(), Eigen::Vector3d(0, 0, 0.8));
   EXPECT_NEAR(sc.desired.depth_m, 0.8, 1e-9);  // through the torus's hole, to the floor
   const Eigen::Isometry3d des = DesiredCameraWorldPose(sc);
-  EXPECT_LT((des.matrix() - site.matrix()).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT(Apart(des, site), 1e-12);
   // The pose convention's target frame is where the axis meets the floor.
   EXPECT_LT((BodyToCvTarget(TargetWorldPose(sc)).translation() - Eigen::Vector3d::Zero()).norm(),
             1e-9);
@@ -107,10 +130,8 @@ TEST(WorldScene, TheStopRuleReadsTheNearestGeometryInView) {
 // a box on a black floor, the desired camera 0.7 m away and tilted 20 degrees. The free camera
 // starts 3 cm and 4 degrees off and the luminance law brings it to the site's pose.
 TEST(WorldScene, AUsersOwnWorldIsServoedToItsDesiredCamera) {
-  const std::string dir = test::ScratchDir("user_world");
-  std::filesystem::copy_file(test::SourcePath("textures/natural.png"), dir + "/poster.png",
-                             std::filesystem::copy_options::overwrite_existing);
-  std::ofstream(dir + "/my world.xml") << R"(<mujoco model="my_world">
+  const std::string world = ScratchWorld("user_world", "my world.xml", "poster.png",
+                                         R"(<mujoco model="my_world">
   <asset>
     <texture name="poster" type="2d" file="poster.png"/>
     <material name="poster" texture="poster" specular="0" shininess="0"/>
@@ -124,13 +145,13 @@ TEST(WorldScene, AUsersOwnWorldIsServoedToItsDesiredCamera) {
     <site name="desired_camera" pos="1 0.26 0.66" euler="20 0 0"/>
   </worldbody>
 </mujoco>
-)";
+)");
   const Scenario sc = LoadDefaultScenario(
-      {"scene=" + dir + "/my world.xml", "robot.model=free_camera", "camera.width=160",
+      {"scene=" + world, "robot.model=free_camera", "camera.width=160",
        "camera.height=120", "servo.law=luminance", "initial.translation_m=[0.02,-0.01,0.02]",
        "initial.rotation_deg=[2,-3,2]"});
   RunOptions o;
-  o.out_dir = dir + "/run";
+  o.out_dir = std::filesystem::path(world).parent_path().string() + "/run";
   o.progress = false;
   o.force = true;
   const RunResult r = RunServo(sc, o);
@@ -141,12 +162,11 @@ TEST(WorldScene, AUsersOwnWorldIsServoedToItsDesiredCamera) {
   EXPECT_LT(mm, 1.0);
   // The pose it arrived at is the site's (euler 20 0 0: the camera tilted about world x).
   const Scenario resolved = ResolveWorld(sc);
-  Eigen::Isometry3d site = Eigen::Isometry3d::Identity();
-  site.linear() = Eigen::AngleAxisd(20 * M_PI / 180, Eigen::Vector3d::UnitX()).toRotationMatrix() *
-                  Eigen::Vector3d(1, -1, -1).asDiagonal();
-  site.translation() = Eigen::Vector3d(1, 0.26, 0.66);
-  EXPECT_LT((DesiredCameraWorldPose(resolved).matrix() - site.matrix()).cwiseAbs().maxCoeff(),
-            1e-9);
+  const Eigen::Isometry3d site = Pose(
+      Eigen::AngleAxisd(20 * M_PI / 180, Eigen::Vector3d::UnitX()).toRotationMatrix() *
+          Eigen::Vector3d(1, -1, -1).asDiagonal(),
+      Eigen::Vector3d(1, 0.26, 0.66));
+  EXPECT_LT(Apart(DesiredCameraWorldPose(resolved), site), 1e-9);
 }
 
 // A session in a world resets to another initial pose in the same world (the reset compares the
@@ -166,10 +186,8 @@ TEST(WorldScene, ASessionInAWorldResets) {
 // collision box in geom group 3 (not rendered) stands in front of the wall, and Z* is measured to
 // the wall, as the camera sees it.
 TEST(WorldScene, AHorizontalDesiredCameraAndAnUnrenderedGeom) {
-  const std::string dir = test::ScratchDir("wall_world");
-  std::filesystem::copy_file(test::SourcePath("textures/natural.png"), dir + "/wall.png",
-                             std::filesystem::copy_options::overwrite_existing);
-  std::ofstream(dir + "/wall.xml") << R"(<mujoco model="wall">
+  const std::string world = ScratchWorld("wall_world", "wall.xml", "wall.png",
+                                         R"(<mujoco model="wall">
   <asset>
     <texture name="wall" type="2d" file="wall.png"/>
     <material name="wall" texture="wall"/>
@@ -181,17 +199,16 @@ TEST(WorldScene, AHorizontalDesiredCameraAndAnUnrenderedGeom) {
     <site name="desired_camera" pos="0.7 0 1" xyaxes="0 -1 0 0 0 1"/>
   </worldbody>
 </mujoco>
-)";
+)");
   const Scenario sc = ResolveWorld(LoadDefaultScenario(
-      {"scene=" + dir + "/wall.xml", "robot.model=free_camera", "camera.width=160",
+      {"scene=" + world, "robot.model=free_camera", "camera.width=160",
        "camera.height=120", "initial.translation_m=[0,0,0]", "initial.rotation_deg=[0,0,0]"}));
   EXPECT_NEAR(sc.desired.depth_m, 0.79, 1e-9);  // to the wall's face at x = 1.49
-  Eigen::Isometry3d site = Eigen::Isometry3d::Identity();
-  site.linear().col(0) = Eigen::Vector3d(0, -1, 0);  // CV x: the MuJoCo camera's x
-  site.linear().col(1) = Eigen::Vector3d(0, 0, -1);  // CV y: minus its y
-  site.linear().col(2) = Eigen::Vector3d(1, 0, 0);   // CV z: minus its z, looking along +x
-  site.translation() = Eigen::Vector3d(0.7, 0, 1);
-  EXPECT_LT((DesiredCameraWorldPose(sc).matrix() - site.matrix()).cwiseAbs().maxCoeff(), 1e-9);
+  Eigen::Matrix3d R;
+  R.col(0) = Eigen::Vector3d(0, -1, 0);  // CV x: the MuJoCo camera's x
+  R.col(1) = Eigen::Vector3d(0, 0, -1);  // CV y: minus its y
+  R.col(2) = Eigen::Vector3d(1, 0, 0);   // CV z: minus its z, looking along +x
+  EXPECT_LT(Apart(DesiredCameraWorldPose(sc), Pose(R, Eigen::Vector3d(0.7, 0, 1))), 1e-9);
 }
 
 }  // namespace

@@ -92,6 +92,26 @@ std::vector<std::pair<std::string, Feature>> Features(const GrayImage& at_P) {
 }
 
 
+// The 12 renders of the central differences around c_T_o, made once for every feature and found
+// again by their pose.
+class MovedRenders {
+ public:
+  MovedRenders(const TargetShape& sh, const Eigen::Isometry3d& c_T_o) {
+    test::FdColumns(c_T_o, kDt, [&](const Eigen::Isometry3d& P) {
+      moved_.push_back({P, Render(sh, P)});
+      return Eigen::VectorXd();
+    });
+  }
+  const GrayImage& at(const Eigen::Isometry3d& P) const {
+    for (const auto& [pose, image] : moved_)
+      if (pose.matrix() == P.matrix()) return image;
+    throw std::logic_error("no render at this pose");
+  }
+
+ private:
+  std::vector<std::pair<Eigen::Isometry3d, GrayImage>> moved_;
+};
+
 class ShapeFd : public ::testing::TestWithParam<std::tuple<std::string, int>> {};
 
 TEST_P(ShapeFd, EachLawsFeatureWithTheDepthMapMatchesFiniteDifferences) {
@@ -102,21 +122,11 @@ TEST_P(ShapeFd, EachLawsFeatureWithTheDepthMapMatchesFiniteDifferences) {
   DepthImage Z;
   const GrayImage I = Render(sh, c_T_o, &Z);
   const Plane base = PlaneFromPose(c_T_o);
-  // The 12 moved renders, once for every feature, found again by their pose.
-  std::vector<std::pair<Eigen::Isometry3d, GrayImage>> moved;
-  test::FdColumns(c_T_o, kDt, [&](const Eigen::Isometry3d& P) {
-    moved.push_back({P, Render(sh, P)});
-    return Eigen::VectorXd();
-  });
-  auto image_at = [&](const Eigen::Isometry3d& P) -> const GrayImage& {
-    for (const auto& [pose, image] : moved)
-      if (pose.matrix() == P.matrix()) return image;
-    throw std::logic_error("no render at this pose");
-  };
+  const MovedRenders moved(sh, c_T_o);
   const Plane any{0, 0, 1};  // s does not depend on the depth
   for (const auto& [name, f] : Features(I)) {
     const Eigen::MatrixXd fd = test::FdColumns(
-        c_T_o, kDt, [&](const Eigen::Isometry3d& P) { return f(image_at(P), any).s; });
+        c_T_o, kDt, [&](const Eigen::Isometry3d& P) { return f(moved.at(P), any).s; });
     const double with_map = test::WorstColumnError(fd, f(I, InverseDepth(Z)).L);
     const double with_plane = test::WorstColumnError(fd, f(I, InverseDepth(base)).L);
     std::printf("[shape fd] %-6s pose %d %-18s: depth map %.2e, base plane %.2e\n",
@@ -147,20 +157,11 @@ TEST(ShapeFdBlocks, AwayFromTheWallsLuminancesLMatchesFiniteDifferences) {
   const Eigen::Isometry3d c_T_o = Pose(0.12, -0.1, 0.2, {0.01, -0.02, 0.8});
   DepthImage Z;
   const GrayImage I = Render(sh, c_T_o, &Z);
-  std::vector<std::pair<Eigen::Isometry3d, GrayImage>> moved;
-  test::FdColumns(c_T_o, kDt, [&](const Eigen::Isometry3d& P) {
-    moved.push_back({P, Render(sh, P)});
-    return Eigen::VectorXd();
-  });
-  auto image_at = [&](const Eigen::Isometry3d& P) -> const GrayImage& {
-    for (const auto& [pose, image] : moved)
-      if (pose.matrix() == P.matrix()) return image;
-    throw std::logic_error("no render at this pose");
-  };
+  const MovedRenders moved(sh, c_T_o);
   const Plane any{0, 0, 1};
   for (const auto& [name, f] : Features(I)) {
     const Eigen::MatrixXd fd = test::FdColumns(
-        c_T_o, kDt, [&](const Eigen::Isometry3d& P) { return f(image_at(P), any).s; });
+        c_T_o, kDt, [&](const Eigen::Isometry3d& P) { return f(moved.at(P), any).s; });
     const Eigen::MatrixXd L = f(I, InverseDepth(Z)).L;
     if (name != "luminance") {
       std::printf("[shape fd] blocks %-18s: depth map %.2e (with the walls)\n", name.c_str(),
