@@ -83,10 +83,8 @@ struct ServoSession::State {
         windows(MakeStopWindows(sc.servo.stop, LawGain(*law, sc.servo), 1.0 / sc.camera.rate_hz)),
         stop(sc.servo, windows) {}
 
-  // Copies: a session outlives its caller's arguments. `given` as the caller gave it (a reset
-  // compares it), `sc` with a world resolved to the pose convention (plant/world_resolve.h).
-  const Scenario given;
-  const Scenario sc;
+  // Copies (a session outlives its caller's arguments): as given, which a reset compares, and
+  const Scenario given, sc;  // with a world resolved to the pose convention (plant/world_resolve.h)
   const RunOptions opt;
   std::unique_ptr<OutputLock> lock;  // held until the run ends
   std::string dir;
