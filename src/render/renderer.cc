@@ -12,12 +12,7 @@
 namespace pmvs {
 
 Intrinsics CameraIntrinsics(const mjModel* m, int cam, int width, int height) {
-  Intrinsics k;
-  k.fy = 0.5 * height / std::tan(0.5 * m->cam_fovy[cam] * M_PI / 180.0);
-  k.fx = k.fy;
-  k.cx = 0.5 * (width - 1);
-  k.cy = 0.5 * (height - 1);
-  return k;
+  return PinholeFromFovy(width, height, m->cam_fovy[cam]);
 }
 
 namespace {
