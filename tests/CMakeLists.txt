@@ -131,7 +131,7 @@ add_test(NAME provenance_checker_finds_stale_results
     $<TARGET_FILE:pmvs>)
 set_tests_properties(python_report_code results_md_is_current results_provenance_is_current
   provenance_checker_finds_stale_results PROPERTIES LABELS "unit;python"
-  ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
+  ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;PMVS=$<TARGET_FILE:pmvs>")
 
 # tests/pymodule: pytest tests of the Python module (`import pmvs`, docs/python.md) against the
 # command line. Labels "python;gl" (they render).

@@ -6,3 +6,4 @@ PMVS_COMMAND(AddReportCommand)   // cmd_report.cc
 PMVS_COMMAND(AddCampaignCommand)       // cmd_campaign.cc
 PMVS_COMMAND(AddCampaignMergeCommand)  // cmd_campaign_merge.cc
 PMVS_COMMAND(AddFingerprintCommand)     // cmd_fingerprint.cc
+PMVS_COMMAND(AddLawsCommand)            // cmd_laws.cc

@@ -1,6 +1,7 @@
 #include "control/dense_step.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 #include <cmath>
 
@@ -27,6 +28,16 @@ DenseStep SolveDenseStep(const Eigen::MatrixXd& H, const Eigen::VectorXd& Jte, d
   }
   out.x = -lambda * A.ldlt().solve(Jte);
   return out;
+}
+
+double SlowestStepRate(const Eigen::MatrixXd& H, double mu, double lambda) {
+  if (H.rows() == 0 || !H.allFinite() || (H.diagonal().array() <= 0).any()) return 0;
+  const Eigen::VectorXd d = H.diagonal().cwiseSqrt().cwiseInverse();
+  const Eigen::MatrixXd Hn = d.asDiagonal() * H * d.asDiagonal();
+  const double nu = std::max(
+      0.0, Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Hn, Eigen::EigenvaluesOnly)
+               .eigenvalues()(0));
+  return nu + mu > 0 ? lambda * nu / (nu + mu) : 0;
 }
 
 bool AcceptDenseStep(const DenseStep& step, const std::string& what, ServoCommand& out) {

@@ -23,6 +23,12 @@ struct DenseStep {
 DenseStep SolveDenseStep(const Eigen::MatrixXd& H, const Eigen::VectorXd& Jte, double mu,
                          double lambda, double max_condition = 1e12);
 
+// The rate (1/s) of the step's slowest mode near the goal: with e = J dp there, one frame of
+// x dt moves the pose error by -lambda dt (H + mu diag(H))^-1 H dp, whose modes shrink at
+// lambda nu / (nu + mu), nu the eigenvalues of D^-1/2 H D^-1/2, D = diag(H) (docs/stop_rules.md,
+// "Each law's time constant"). The smallest nu gives the slowest; mu = 0 gives lambda.
+double SlowestStepRate(const Eigen::MatrixXd& H, double mu, double lambda);
+
 // Copies the step's condition into out; when the step is singular also the status kSingular and
 // a message naming `what` ("luminance Hessian"). True when the step can be used.
 bool AcceptDenseStep(const DenseStep& step, const std::string& what, ServoCommand& out);

@@ -151,6 +151,8 @@ class DomLaw : public ServoLaw {
   DepthNeeds DepthNeeded() const override { return DepthNeedsOf(config_.depth, interaction_); }
   // servo.interaction, the mean when unset (docs/direct_laws.md, "Reference tunings").
   std::optional<Interaction> InteractionUsed() const override { return interaction_; }
+  // v = -gain pinv(L) e: a proportional law, tau = 1 / gain (docs/stop_rules.md).
+  std::optional<double> TimeConstantGain() const override { return p_.gain; }
 
   void Teach(const GrayImage& desired, const Intrinsics& k, const TaughtDepth& depth) override {
     desired_ = desired;

@@ -37,6 +37,9 @@ struct LuminanceParams {
   double tolerance = 2e-5;     // converged when the RMS intensity error (on [0, 1]) is below this
   int switch_iteration = 90;   // iteration at which mu goes from mu_initial to mu_final
   double gain = 30;            // lambda of the luminance law (ViSP's photometric example's)
+  // The time constant its stop windows count (s): its step is dead-beat near the goal, so it is
+  // no 1/gain (docs/stop_rules.md, "Each law's time constant").
+  double time_constant_s = 2.0;
   LuminanceMethod method = LuminanceMethod::kLevenbergMarquardt;
 };
 
@@ -47,6 +50,7 @@ void Fields(FieldVisitor& v, LuminanceParams& c) {
   v.Int("switch_iteration", c.switch_iteration, 0, INT_MAX);
   v.Double("tolerance", c.tolerance, Positive());
   v.Double("gain", c.gain, Positive());
+  v.Double("time_constant_s", c.time_constant_s, Positive());
   v.Enum("method", c.method, LuminanceMethodNames());
 }
 
@@ -61,6 +65,7 @@ class LuminanceLaw : public ServoLaw {
     return DepthNeedsOf(config_.depth, Interaction::kDesired);
   }
   std::optional<Interaction> InteractionUsed() const override { return Interaction::kDesired; }
+  std::optional<double> TimeConstantGain() const override { return 1.0 / p_.time_constant_s; }
 
  private:
   // L at the desired image with the depth of servo.depth (servo_law.h, DesiredImageDepth).

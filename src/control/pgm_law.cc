@@ -52,6 +52,9 @@ struct PgmParams {
   double mu_final = 1e-4;
   int switch_iteration = 90;
   double gain = 30;  // the law's lambda (ViSP's photometric example's)
+  // The time constant its stop windows count (s): its step is dead-beat near the goal, so it is
+  // no 1/gain (docs/stop_rules.md, "Each law's time constant").
+  double time_constant_s = 2.0;
   // The extended control's gain on the spread (1/s): dlambda/dt = -spread_gain dlambda, where
   // dlambda is the Gauss-Newton step's spread component (docs/direct_laws.md, "The spread's gain").
   double spread_gain = 2.0;
@@ -69,6 +72,7 @@ void Fields(FieldVisitor& v, PgmParams& p) {
   v.Double("mu_final", p.mu_final, NonNegative());
   v.Int("switch_iteration", p.switch_iteration, 0, INT_MAX);
   v.Double("gain", p.gain, Positive());
+  v.Double("time_constant_s", p.time_constant_s, Positive());
   v.Double("spread_gain", p.spread_gain, Positive());
   v.Double("tolerance", p.tolerance, Positive());
   v.Double("jacobian_refresh", p.jacobian_refresh, NonNegative());
@@ -88,6 +92,7 @@ class PgmLaw : public ServoLaw {
   DepthNeeds DepthNeeded() const override { return DepthNeedsOf(config_.depth, interaction_); }
   // servo.interaction, desired when unset.
   std::optional<Interaction> InteractionUsed() const override { return interaction_; }
+  std::optional<double> TimeConstantGain() const override { return 1.0 / p_.time_constant_s; }
 
   void Teach(const GrayImage& desired, const Intrinsics& k, const TaughtDepth& depth) override {
     desired_ = desired;

@@ -3,7 +3,7 @@
 
 namespace pmvs {
 
-#define PMVS_LAW(name, factory, params_key, params, description) \
+#define PMVS_LAW(name, factory, params_key, params, variants, description) \
   std::unique_ptr<ServoLaw> factory(const ServoConfig& config);  \
   std::unique_ptr<LawParams> params();
 #include "control/law_list.inc"
@@ -30,8 +30,8 @@ std::unique_ptr<LawParams> NoLawParams() { return nullptr; }
 
 const std::vector<ServoLawInfo>& ServoLawRegistry() {
   static const std::vector<ServoLawInfo> registry = {
-#define PMVS_LAW(name, factory, params_key, params, description) \
-  {#name, &factory, params_key, &params, description},
+#define PMVS_LAW(name, factory, params_key, params, variants, description) \
+  {#name, &factory, params_key, &params, variants, description},
 #include "control/law_list.inc"
 #undef PMVS_LAW
   };

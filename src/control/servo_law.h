@@ -104,7 +104,8 @@ class ServoLaw {
   // full-turn alpha whose taught image cannot pick a branch.
   virtual std::vector<std::string> Warnings() const { return {}; }
   // The lambda of the law's time constant tau = 1 / lambda, which the stop windows are counted in
-  // (docs/stop_rules.md, "Windows in time constants"); nullopt: servo.moments.gain's (LawGain).
+  // (docs/stop_rules.md, "Each law's time constant"): a proportional law's gain, a
+  // Levenberg-Marquardt law's 1 / time_constant_s; nullopt: servo.moments.gain's (LawGain).
   virtual std::optional<double> TimeConstantGain() const { return std::nullopt; }
   // The interaction matrix the law steps with: servo.interaction, or, unset, the law's own
   // (desired; dom's is mean). summary.json's `interaction`; nullopt for a law without the choice
@@ -119,9 +120,8 @@ class ServoLaw {
   virtual DepthNeeds DepthNeeded() const { return {}; }
 };
 
-// The law's TimeConstantGain, or else servo.moments.gain (the dense laws, whose own gains scale a
-// Gauss-Newton step, and runtime laws); with the adaptive gain its smallest value, at_infinity,
-// the slowest time constant.
+// The law's TimeConstantGain, or else (runtime laws) servo.moments.gain, with the adaptive gain
+// its smallest value, at_infinity, the slowest time constant.
 double LawGain(const ServoLaw& law, const ServoConfig& config);
 
 using ServoLawFactory = std::unique_ptr<ServoLaw> (*)(const ServoConfig& config);
@@ -134,6 +134,7 @@ struct ServoLawInfo {
   ServoLawFactory make;
   std::string params_key;  // its block is servo.<params_key>; "" when it has none
   LawParamsFactory make_params;
+  std::string variant_key;  // the key of its block whose names are its variants; "" for none
   std::string description;
 };
 

@@ -16,8 +16,12 @@ class KeyLister final : public FieldVisitor {
   }
   void Bool(const std::string& key, bool&) override { Value(key); }
   void String(const std::string& key, std::string&, const TextCheck&) override { Value(key); }
-  void OneOf(const std::string& key, std::string&, const std::vector<std::string>&) override {
+  void OneOf(const std::string& key, std::string& v, const std::vector<std::string>& allowed) override {
     Value(key);
+    if (!out_->empty() && out_->back().path == PathOf(key)) {
+      out_->back().choices = allowed;
+      out_->back().value = v;
+    }
   }
   void OneOf(const std::string& key, std::optional<std::string>&,
              const std::vector<std::string>&) override {

@@ -13,6 +13,10 @@ struct FieldKey {
   enum class Kind { kValue, kMap, kList };
   std::string path;
   Kind kind;
+  // A closed set of names (FieldVisitor::OneOf, Enum): the names, and the one the walked struct
+  // holds (its default, for a default-constructed struct); empty otherwise.
+  std::vector<std::string> choices;
+  std::string value;
 };
 
 // Walks body on scratch values (optional maps present, lists of one item), so pass it a

@@ -1,14 +1,20 @@
 // The direct laws at their reference tunings, which are their defaults (docs/direct_laws.md), as
 // `--set` lines on the default scenario: the cases that tests/unit/direct_laws_raycast_test.cc
 // (ray-cast loop) and tests/gl/direct_laws_run_test.cc (MuJoCo) run from the paper's 6-DOF pose.
+// They are the registry's: every law variant (control/law_variants.h) of a law that a dense
+// feature names (features/dense_feature_list.inc), but pure luminance, which from that pose
+// crosses the target's plane (docs/results.md): a new family or spread joins by itself.
 #pragma once
 #include <string>
 #include <vector>
 
+#include "control/law_variants.h"
+#include "features/dense_feature.h"
+
 namespace pmvs::test {
 
 struct DirectLawCase {
-  const char* name;
+  std::string name;
   std::vector<std::string> sets;
   // From the paper's pose at 640 x 480 on the MuJoCo testbed: arrives, or stalls far from the
   // goal as docs/results.md records ("The paper's experiments": dom's Krawtchouk family, with the
@@ -16,14 +22,14 @@ struct DirectLawCase {
   bool arrives_at_640 = true;
 };
 
-inline const std::vector<DirectLawCase>& DirectLawReferenceCases() {
-  static const std::vector<DirectLawCase> cases = {
-      {"pgm_extended", {"servo.law=pgm"}},
-      {"pgm_fixed", {"servo.law=pgm", "servo.pgm.spread=fixed"}},
-      {"dom_hahn", {"servo.law=dom"}},
-      {"dom_krawtchouk", {"servo.law=dom", "servo.dom.family=krawtchouk"}, false},
-      {"dom_tchebichef", {"servo.law=dom", "servo.dom.family=tchebichef"}},
-  };
+inline std::vector<DirectLawCase> DirectLawReferenceCases() {
+  std::vector<DirectLawCase> cases;
+  for (const LawVariant& v : LawVariants()) {
+    bool dense = false;
+    for (const DenseFeatureInfo& f : DenseFeatureRegistry()) dense = dense || f.law == v.law;
+    if (!dense || v.law == "luminance") continue;
+    cases.push_back({v.name, v.sets, v.name != "dom_krawtchouk"});
+  }
   return cases;
 }
 

@@ -26,12 +26,13 @@ struct RunOutcome {
   int iterations = 0;
 };
 
-// Runs s without frames or progress into a fresh scratch folder and prints one summary line.
-inline RunOutcome RunQuiet(const Scenario& s, const std::string& tag) {
+// Runs s without progress, and without frames unless `images` (desired.png, initial.png, ... and
+// output.frame_every's frames), into a fresh scratch folder, and prints one summary line.
+inline RunOutcome RunQuiet(const Scenario& s, const std::string& tag, bool images = false) {
   RunOptions o;
   o.out_dir = ScratchDir(tag);
   o.progress = false;
-  o.write_frames = false;
+  o.write_frames = images;
   const RunResult r = RunServo(s, o);
   const auto& e = r.summary["final_pose_error"];
   RunOutcome out;

@@ -31,7 +31,7 @@ class DirectLawsRaycast : public ::testing::TestWithParam<test::DirectLawCase> {
 TEST_P(DirectLawsRaycast, ArrivesFromThePaperPose) {
   const test::RunOutcome o = RunFromThePaperPose(GetParam().sets, GetParam().name);
   const nlohmann::json s = nlohmann::json::parse(test::Slurp(o.dir + "/summary.json"));
-  std::printf("[law] %-16s %s (%s) after %d frames: %.4f mm, %.5f deg\n", GetParam().name,
+  std::printf("[law] %-16s %s (%s) after %d frames: %.4f mm, %.5f deg\n", GetParam().name.c_str(),
               o.status.c_str(), s["stop_rule"].get<std::string>().c_str(), o.iterations,
               o.t_mm.norm(), o.r_deg.norm());
   EXPECT_TRUE(s["success"].get<bool>()) << o.status << ": " << s["message"];

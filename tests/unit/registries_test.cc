@@ -4,6 +4,8 @@
 // the subcommands (src/app/command_list.inc, through the binary's help) and the run statuses
 // (src/loop/run_status.cc).
 // tests/gl/registry_runs_test.cc runs each entry.
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -11,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "control/law_variants.h"
 #include "control/servo_law.h"
 #include "core/error.h"
 #include "features/feature.h"
@@ -59,6 +62,40 @@ TEST(Registries, LawsAreDocumentedAndParse) {
     EXPECT_TRUE(doc.Documents("servo." + law.params_key))
         << law.name << "'s servo." << law.params_key;
   }
+}
+
+// Every law variant (control/law_variants.h) is a law of the registry at its defaults, or one
+// name of the key its line names: the scenario it sets parses, holds that name, and makes a law.
+// Each law appears once at its defaults; pgm's spreads and dom's families are all there.
+TEST(Registries, LawVariantsAreTheLawsAndTheNamesOfTheirKeys) {
+  std::vector<std::string> names;
+  for (const LawVariant& v : LawVariants()) {
+    names.push_back(v.name);
+    ASSERT_FALSE(v.sets.empty()) << v.name;
+    EXPECT_EQ(v.sets.front(), "servo.law=" + v.law) << v.name;
+    const Scenario s = ParseScenario("", "x.yaml", v.sets);
+    EXPECT_EQ(s.servo.law, v.law);
+    EXPECT_NO_THROW(MakeServoLaw(s.servo)) << v.name;
+    if (v.sets.size() == 1) {
+      EXPECT_EQ(v.name, v.law);
+      continue;
+    }
+    ASSERT_EQ(v.sets.size(), 2u) << v.name;
+    const std::string& set = v.sets[1];  // servo.<block>.<key>=<name>
+    const std::string value = set.substr(set.find('=') + 1);
+    EXPECT_EQ(v.name, v.law + "_" + value);
+    const std::string key = set.substr(0, set.find('=')).substr(std::string("servo.").size());
+    const json dumped = ToJson(s)["servo"][key.substr(0, key.find('.'))][key.substr(key.find('.') + 1)];
+    EXPECT_EQ(dumped, value) << set;
+  }
+  for (const ServoLawInfo& law : ServoLawRegistry()) {
+    EXPECT_EQ(std::count(names.begin(), names.end(), law.name), 1) << law.name;
+  }
+  for (const char* n : {"pgm_fixed", "dom_tchebichef", "dom_krawtchouk"}) {
+    EXPECT_EQ(std::count(names.begin(), names.end(), n), 1) << n;
+  }
+  EXPECT_EQ(std::count(names.begin(), names.end(), "pgm_extended"), 0);  // pgm's default
+  EXPECT_EQ(std::count(names.begin(), names.end(), "dom_hahn"), 0);      // dom's default
 }
 
 TEST(Registries, PerturbationsAreDocumentedWithExamplesThatParse) {
