@@ -1,10 +1,13 @@
 #include "campaign/campaign_plan.h"
 
+#include "control/law_variants.h"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
 
+#include "control/law_variants.h"
 #include "core/error.h"
 
 namespace pmvs::campaign {
@@ -155,7 +158,13 @@ std::string Shortest(double x) {
 
 std::vector<std::string> RunSets(const CampaignConfig& c, const RunSpec& r) {
   std::vector<std::string> sets = c.set;
-  sets.push_back("servo.law=" + c.laws[r.law]);
+  // A law variant's --set lines (control/law_variants.h: "pgm_fixed"), or else the law itself.
+  const LawVariant* variant = FindLawVariant(c.laws[r.law]);
+  if (variant != nullptr) {
+    sets.insert(sets.end(), variant->sets.begin(), variant->sets.end());
+  } else {
+    sets.push_back("servo.law=" + c.laws[r.law]);
+  }
   sets.push_back("success.translation_mm=" + Shortest(c.success.translation_mm));
   sets.push_back("success.rotation_deg=" + Shortest(c.success.rotation_deg));
   if (c.max_iterations) sets.push_back("servo.max_iterations=" + std::to_string(*c.max_iterations));

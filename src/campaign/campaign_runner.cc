@@ -8,6 +8,7 @@
 #include <set>
 
 #include "campaign/campaign_internal.h"
+#include "control/law_variants.h"
 #include "control/servo_law.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
@@ -39,7 +40,10 @@ namespace {
 namespace fs = std::filesystem;
 
 void CheckLaws(const CampaignConfig& c) {
-  const std::vector<std::string> names = ServoLawNames();  // runtime laws too (servo_law.h)
+  std::vector<std::string> names = ServoLawNames();  // runtime laws too (servo_law.h)
+  for (const LawVariant& v : LawVariants()) {           // and the law variants ("pgm_fixed")
+    if (v.name != v.law) names.push_back(v.name);
+  }
   std::string known;
   for (const std::string& name : names) known += (known.empty() ? "" : ", ") + name;
   for (std::size_t i = 0; i < c.laws.size(); ++i) {
@@ -47,7 +51,7 @@ void CheckLaws(const CampaignConfig& c) {
     for (const std::string& name : names) found = found || name == c.laws[i];
     if (!found) {
       throw InputError(c.source + ": laws[" + std::to_string(i) + "]: unknown law \"" + c.laws[i] +
-                       "\" (registered: " + known + "); nothing was run");
+                       "\" (registered laws and law variants, pmvs laws: " + known + "); nothing was run");
     }
   }
 }

@@ -47,4 +47,11 @@ const std::vector<LawVariant>& LawVariants() {
   return variants;
 }
 
+const LawVariant* FindLawVariant(const std::string& name) {
+  for (const LawVariant& v : LawVariants()) {
+    if (v.name == name) return &v;
+  }
+  return nullptr;
+}
+
 }  // namespace pmvs

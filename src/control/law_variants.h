@@ -17,5 +17,7 @@ struct LawVariant {
 
 // In the order of law_list.inc, each law's default first, then the other names in the key's order.
 const std::vector<LawVariant>& LawVariants();
+// The variant of that name, or nullptr.
+const LawVariant* FindLawVariant(const std::string& name);
 
 }  // namespace pmvs

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "campaign/campaign_config.h"
 #include "campaign/campaign_plan.h"
@@ -74,6 +75,34 @@ TEST(ShippedScenarios, EveryCampaignAndItsRunsLoad) {
     }
   }
   fs::current_path(cwd);
+}
+
+// A campaign's `laws` may name law variants (pmvs laws): each run then loads with the variant's
+// --set lines, and a campaign variant's own set comes after them.
+TEST(ShippedScenarios, ACampaignRunsLawVariantsWithTheirSets) {
+  const fs::path cwd = fs::current_path();
+  fs::current_path(test::SourcePath(""));
+  campaign::CampaignConfig c = campaign::ParseCampaign(
+      "base: scenarios/paper_sim_6dof.yaml\n"
+      "laws: [pgm, pgm_fixed, dom_krawtchouk]\n"
+      "sampler: {kind: random, shells: 1, per_shell: 1}\n"
+      "variants: [{name: a}, {name: b, set: [servo.dom.family=tchebichef]}]\n",
+      "x.yaml");
+  std::vector<std::string> seen;
+  for (const campaign::RunSpec& r : campaign::PlanRuns(c)) {
+    const Scenario s = LoadScenario(c.base_path, campaign::RunSets(c, r));
+    const nlohmann::json servo = ToJson(s)["servo"];
+    const std::string law = c.laws[r.law], variant = c.variants[r.variant].name;
+    seen.push_back(law + "/" + variant + ": " + s.servo.law + " " +
+                   servo["pgm"]["spread"].get<std::string>() + " " +
+                   servo["dom"]["family"].get<std::string>());
+  }
+  fs::current_path(cwd);
+  const std::vector<std::string> expected = {
+      "pgm/a: pgm extended hahn",           "pgm/b: pgm extended tchebichef",
+      "pgm_fixed/a: pgm fixed hahn",        "pgm_fixed/b: pgm fixed tchebichef",
+      "dom_krawtchouk/a: dom extended krawtchouk", "dom_krawtchouk/b: dom extended tchebichef"};
+  EXPECT_EQ(seen, expected);
 }
 
 }  // namespace

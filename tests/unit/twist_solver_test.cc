@@ -6,6 +6,8 @@
 #include <memory>
 
 #include <Eigen/QR>
+#include <map>
+
 #include <gtest/gtest.h>
 
 #include "control/moment_feature_law.h"
@@ -30,22 +32,30 @@ TEST(ServoGain, ConstantOrViSPsAdaptiveGain) {
   EXPECT_GT(ServoGain(g, 0.7, 0.1), ServoGain(g, 0.7, 1.0));
 }
 
-// The stop windows' time constant (docs/stop_rules.md, "Windows in time constants"): each moment
-// law's own gain (the hybrid law's moment phase: servo.moments.gain); the dense laws, whose gains
-// scale a Gauss-Newton step, count servo.moments.gain's; with the adaptive gain, at_infinity.
+// The stop windows' time constant (docs/stop_rules.md, "Each law's time constant"): a
+// proportional law's own gain (the hybrid law's moment phase: servo.moments.gain; the moment laws'
+// adaptive gain: at_infinity; dom's gain, which the adaptive gain does not drive); a
+// Levenberg-Marquardt law's 1 / time_constant_s, whatever its gain.
 TEST(LawGain, EachLawsTimeConstant) {
-  const Scenario s =
-      LoadDefaultScenario({"servo.moments.gain=0.4", "servo.weighted.gain=0.8",
-                           "servo.luminance.gain=20", "servo.pgm.gain=25", "servo.dom.gain=0.3"});
+  const Scenario s = LoadDefaultScenario(
+      {"servo.moments.gain=0.4", "servo.weighted.gain=0.8", "servo.luminance.gain=20",
+       "servo.luminance.time_constant_s=4", "servo.pgm.gain=25", "servo.pgm.time_constant_s=2.5",
+       "servo.dom.gain=0.3"});
+  const std::map<std::string, double> own = {{"moments", 0.4},   {"hybrid", 0.4},
+                                             {"weighted_moments", 0.8}, {"luminance", 0.25},
+                                             {"pgm", 0.4},       {"dom", 0.3}};
   for (bool adaptive : {false, true}) {
     for (const ServoLawInfo& info : ServoLawRegistry()) {
       ServoConfig c = s.servo;
       c.law = info.name;
       c.adaptive_gain.enabled = adaptive;
       const std::unique_ptr<ServoLaw> law = MakeServoLaw(c);
-      double want = info.name == "weighted_moments" ? 0.8 : 0.4;
-      if (adaptive) want = c.adaptive_gain.at_infinity;
-      EXPECT_EQ(LawGain(*law, c), want) << info.name << (adaptive ? " adaptive" : "");
+      ASSERT_TRUE(own.count(info.name)) << info.name << ": a new law; add its time constant here";
+      double want = own.at(info.name);
+      const bool moment_law = info.name == "moments" || info.name == "hybrid" ||
+                              info.name == "weighted_moments";
+      if (adaptive && moment_law) want = c.adaptive_gain.at_infinity;
+      EXPECT_DOUBLE_EQ(LawGain(*law, c), want) << info.name << (adaptive ? " adaptive" : "");
     }
   }
 }
