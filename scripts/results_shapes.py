@@ -6,9 +6,13 @@ scripts/3d_scenes_template.md): every law on the non-planar targets, from
   docs/worlds_3d/     pmvs campaign scenarios/campaigns/worlds_3d.yaml (the torus world)
   docs/rgbd_3d/       pmvs campaign scenarios/campaigns/rgbd_3d.yaml (dom under the RGB-D faults)
   docs/relief_gantry/ pmvs campaign scenarios/campaigns/relief_gantry.yaml (the relief, gantry)
+and, through scripts/results_scenes_gantry_variants.py, the other scenes on the gantry and the
+other law variants on every scene.
 A variant's scene and depth model are read from its `set` in the campaign's config, never from its
 name. Medians are of the successes, as summary.json gives them."""
 import os
+
+import results_scenes_gantry_variants as more  # noqa: E402 (it imports this module back)
 
 RELIEF = "docs/relief_sweep"
 SCENES = "docs/scenes_3d"
@@ -28,6 +32,7 @@ def load(root, read_csv, read_json):
         if os.path.exists(os.path.join(root, folder, "summary.json")):
             data[key] = read_json(folder + "/summary.json")
             data[key + "_rows"] = read_csv(folder + "/results.csv")
+    data.update(more.load(root, read_csv, read_json))
     return data
 
 
@@ -327,6 +332,7 @@ def values(data, root, read_csv):
     v["gantry_causes"] = ", ".join("%s %d" % kv for kv in sorted(causes.items()))
     pairs = [x for _, _, ps in flat_pairs(data) for x in ps]
     v["flat_same"] = "%d of %d" % (sum(f["success"] == z["success"] for f, z in pairs), len(pairs))
+    v.update(more.values(data, zstar_m(root)))
     return v
 
 
@@ -355,4 +361,5 @@ def tables(markdown, root):
         "worlds_3d": lambda d: table_grid(d, "worlds", zstar, markdown),
         "rgbd_3d": lambda d: table_rgbd(d, zstar, markdown),
         "relief_gantry": lambda d: table_grid(d, "gantry", zstar, markdown),
+        **more.tables(markdown, zstar),
     }
