@@ -40,6 +40,8 @@ def free_rows(data, zstar):
 
 def values(data, zstar):
     v = {}
+    if "scenes_gantry" not in data or "law_variants" not in data:
+        return v
     for key in ("scenes_gantry", "law_variants"):
         c = data[key]
         v["%s_runs" % key] = "%d" % c["runs_done"]
