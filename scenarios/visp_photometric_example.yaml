@@ -25,8 +25,8 @@ initial:
   rotation_deg: [15.571190, -2.262132, 20.436442]
 servo:
   law: luminance
-  # The stop windows count servo.moments.gain's time constant (0.5: 2 s; docs/stop_rules.md,
-  # "Windows in time constants"); the luminance law's own lambda, ViSP's 30, is
+  # The stop windows count the luminance law's own time constant, servo.luminance.time_constant_s
+  # (2 s; docs/stop_rules.md, "Each law's time constant"); its lambda, ViSP's 30, is
   # servo.luminance.gain.
   max_iterations: 600
   # The LM law with lambda = 30 at 25 Hz settles into a limit cycle of ~0.01 mm on the lagging

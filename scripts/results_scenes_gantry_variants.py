@@ -6,19 +6,20 @@ campaigns (scripts/results renders them, through scripts/results_shapes.py):
                           dom_tchebichef, dom_krawtchouk on every scene)
 Verdicts are compared pose for pose with the free camera's campaigns, by (scene, depth, law, pose):
 a variant's scene and depth are read from its `set`, never from its name."""
+import os
+
 import results_shapes as rs
 
 SCENES_GANTRY = "docs/scenes_gantry"
 LAW_VARIANTS = "docs/law_variants_3d"
 FREE = ("relief", "scenes", "worlds")  # results_shapes' keys of the free camera's campaigns
-# A law variant (pmvs laws) and the law at its defaults that it varies.
-DEFAULT_OF = {"pgm_fixed": "pgm", "dom_tchebichef": "dom", "dom_krawtchouk": "dom"}
 
 
 def load(root, read_csv, read_json):
-    data = {}
+    # Each law variant's law at its defaults (pmvs laws), which the other variants are compared to.
+    data = {"law_of": {v["name"]: v["law"] for v in rs.pmvs_laws(root)}}
     for key, folder in (("scenes_gantry", SCENES_GANTRY), ("law_variants", LAW_VARIANTS)):
-        if rs.os.path.exists(rs.os.path.join(root, folder, "summary.json")):
+        if os.path.exists(os.path.join(root, folder, "summary.json")):
             data[key] = read_json(folder + "/summary.json")
             data[key + "_rows"] = read_csv(folder + "/results.csv")
     return data
@@ -89,18 +90,19 @@ def table_variants(data, zstar, markdown):
                 if e is None:
                     row.append("-")
                     continue
-                base = DEFAULT_OF[law]
-                won = lost = ok_base = 0
+                base = data["law_of"][law]
+                won = lost = ok_base = matched = 0
                 for (s, d, l, pose), r in mine.items():
                     if (s, d, l) != (scene, depth, law):
                         continue
                     f = free.get((s, d, base, pose))
                     if f is None:
                         continue
+                    matched += 1
                     ok_base += f["success"] == "1"
                     won += r["success"] == "1" and f["success"] != "1"
                     lost += r["success"] != "1" and f["success"] == "1"
-                row.append("%s (%s: %d/%d; +%d/-%d)" % (rs.cell(e), base, ok_base, e["runs"], won,
+                row.append("%s (%s: %d/%d; +%d/-%d)" % (rs.cell(e), base, ok_base, matched, won,
                                                           lost))
             rows.append(row)
     cols = [("scene", lambda r: r[0]), ("servo.depth", lambda r: r[1])]

@@ -10,9 +10,11 @@ and, through scripts/results_scenes_gantry_variants.py, the other scenes on the 
 other law variants on every scene.
 A variant's scene and depth model are read from its `set` in the campaign's config, never from its
 name. Medians are of the successes, as summary.json gives them."""
+import json
 import os
+import subprocess
 
-import results_scenes_gantry_variants as more  # noqa: E402 (it imports this module back)
+import results_scenes_gantry_variants as more  # it imports this module back, inside functions only
 
 RELIEF = "docs/relief_sweep"
 SCENES = "docs/scenes_3d"
@@ -22,6 +24,16 @@ GANTRY = "docs/relief_gantry"
 CD_RESULTS = "docs/convergence_domain/results.csv"
 DEPTHS = ["plane", "desired", "current"]
 POSE_KEYS = ("dT_x_m", "dT_y_m", "dT_z_m", "dR_x_deg", "dR_y_deg", "dR_z_deg")
+
+
+def pmvs_laws(root):
+    """The law variants of the registry, in its order: `pmvs laws --json`'s records (name, law,
+    sets, description; control/law_variants.h), from $PMVS or build/pmvs."""
+    pmvs = os.environ.get("PMVS") or os.path.join(root, "build", "pmvs")
+    if not os.access(pmvs, os.X_OK):
+        raise SystemExit("scripts/results: no pmvs binary at %s (build it, or set PMVS)" % pmvs)
+    out = subprocess.run([pmvs, "laws", "--json"], check=True, capture_output=True, text=True)
+    return json.loads(out.stdout)
 
 
 def load(root, read_csv, read_json):

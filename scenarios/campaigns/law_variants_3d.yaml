@@ -1,6 +1,6 @@
 # The law variants of the registry beyond each law's default (pmvs laws: pgm with the fixed
 # spread, dom with the Tchebichef and Krawtchouk families) on every 3D scene of the campaigns
-# (docs/3d_scenes.md, "The other variants"): the relief at 5 and 10 % of Z*, the blocks, the folds
+# (docs/3d_scenes.md, "The other law variants"): the relief at 5 and 10 % of Z*, the blocks, the folds
 # at 150 and 120 deg, the cylinder and the torus world, under servo.depth plane, desired and
 # current, on the free camera, from scenes_3d.yaml's 15 poses and tunings. With relief_sweep,
 # scenes_3d and worlds_3d (each law's default) every law variant runs on every scene.

@@ -1,4 +1,4 @@
-# The 3D scenes on the gantry (docs/3d_scenes.md, "The scenes on the gantry"): every law on the
+# The 3D scenes on the gantry (docs/3d_scenes.md, "The other scenes on the gantry"): every law on the
 # blocks, the folds at 150 and 120 deg, the cylinder and the torus world under servo.depth plane
 # and desired, from scenes_3d.yaml's 15 poses and tunings, carried by the 6-DOF gantry instead of
 # the free camera. Every gantry failure is run again on the free camera from the same scenario

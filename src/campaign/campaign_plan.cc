@@ -1,7 +1,5 @@
 #include "campaign/campaign_plan.h"
 
-#include "control/law_variants.h"
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>

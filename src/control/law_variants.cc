@@ -37,6 +37,13 @@ std::vector<LawVariant> Build() {
                      law.description + " (" + law.variant_key + " " + name + ")"});
     }
   }
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (out[i].name == out[j].name) {
+        throw std::logic_error("law_list.inc: the law variant " + out[i].name + " is named twice");
+      }
+    }
+  }
   return out;
 }
 

@@ -13,8 +13,9 @@ struct FieldKey {
   enum class Kind { kValue, kMap, kList };
   std::string path;
   Kind kind;
-  // A closed set of names (FieldVisitor::OneOf, Enum): the names, and the one the walked struct
-  // holds (its default, for a default-constructed struct); empty otherwise.
+  // A closed set of names (FieldVisitor::OneOf and Enum, not their optional forms): the names,
+  // and the one the walked struct holds (its default, for a default-constructed struct); empty
+  // otherwise.
   std::vector<std::string> choices;
   std::string value;
 };

@@ -12,10 +12,13 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
+#include "run_support.h"
 #include "test_support.h"
 
 namespace pmvs {
@@ -274,6 +277,31 @@ TEST(CampaignErrors, UnknownLaw_ExitTwo_BeforeAnyRun) {
   EXPECT_NE(err.find("laws[1]: unknown law \"no_such_law\""), std::string::npos) << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   EXPECT_FALSE(fs::exists(d + "/out"));
+}
+
+// A law variant (pmvs laws) is a law of a campaign: its runs carry the variant's --set lines, and
+// an unknown variant name is refused with the registered names listed, before any run.
+TEST(CampaignLawVariants, RunWithTheirSetsAndUnknownOnesAreRefused) {
+  const std::string d = test::ScratchDir("campaign_variants");
+  const std::string yaml = SmallCampaign(d, "[pgm_fixed, dom_krawtchouk]");
+  const int rc = Sh(kPmvs + " campaign " + yaml + " --out " + d + "/out --shard 0/3 --jobs 2 " +
+                    "--quiet --set max_iterations=5 > " + d + "/out.txt 2>&1");
+  EXPECT_TRUE(rc == 0 || rc == 1) << test::Slurp(d + "/out.txt");
+  const std::vector<std::string> laws = test::CsvColumn(d + "/out/results.csv", "law");
+  EXPECT_EQ(laws, (std::vector<std::string>{"pgm_fixed", "dom_krawtchouk", "pgm_fixed",
+                                            "dom_krawtchouk"}));
+  for (const auto& [run, key, value] : {std::tuple{"000000", "pgm", "spread"},
+                                        std::tuple{"000003", "dom", "family"}}) {
+    const nlohmann::json sc = nlohmann::json::parse(
+        test::Slurp(d + "/out/runs/" + run + "/summary.json"))["scenario"]["servo"];
+    EXPECT_EQ(sc[key][value], run == std::string("000000") ? "fixed" : "krawtchouk") << run;
+  }
+  const std::string bad = SmallCampaign(d, "[pgm_nope]");
+  EXPECT_EQ(Sh(kPmvs + " campaign " + bad + " --out " + d + "/bad > " + d + "/err.txt 2>&1"), 2);
+  const std::string err = test::Slurp(d + "/err.txt");
+  EXPECT_NE(err.find("unknown law \"pgm_nope\""), std::string::npos) << err;
+  EXPECT_NE(err.find("pgm_fixed"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(d + "/bad"));
 }
 
 TEST(CampaignErrors, UnknownKey_NamesFileAndPath) {

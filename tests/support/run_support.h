@@ -26,13 +26,12 @@ struct RunOutcome {
   int iterations = 0;
 };
 
-// Runs s without progress, and without frames unless `images` (desired.png, initial.png, ... and
-// output.frame_every's frames), into a fresh scratch folder, and prints one summary line.
-inline RunOutcome RunQuiet(const Scenario& s, const std::string& tag, bool images = false) {
+// Runs s without frames or progress into a fresh scratch folder and prints one summary line.
+inline RunOutcome RunQuiet(const Scenario& s, const std::string& tag) {
   RunOptions o;
   o.out_dir = ScratchDir(tag);
   o.progress = false;
-  o.write_frames = images;
+  o.write_frames = false;
   const RunResult r = RunServo(s, o);
   const auto& e = r.summary["final_pose_error"];
   RunOutcome out;

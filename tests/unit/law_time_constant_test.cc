@@ -120,7 +120,7 @@ TEST(LevenbergMarquardtStep, SlowestModePredictsTheRunsRate) {
   std::printf("[lm] slow modes at mu 0.01: %.3f and %.3f 1/s with the rendered J (the next %.1f), "
               "%.3f 1/s with J = L; %.3f 1/s measured; at mu 1e-4 (J = L): %.2f 1/s; %d frames\n",
               rates[0], rates[1], rates[2], model, measured, fast, o.iterations);
-  // The run's error follows the two slow modes: their rates bracket it, both far below
+  // The run's rate lies between the slowest mode's and 5 % above the second's, both far below
   // lambda = 30 1/s, which the four other modes are near.
   EXPECT_GT(measured, 0.95 * rates[0]);
   EXPECT_LT(measured, 1.05 * rates[1]);

@@ -88,6 +88,7 @@ TEST(Registries, LawVariantsAreTheLawsAndTheNamesOfTheirKeys) {
     const json dumped = ToJson(s)["servo"][key.substr(0, key.find('.'))][key.substr(key.find('.') + 1)];
     EXPECT_EQ(dumped, value) << set;
   }
+  for (const std::string& n : names) EXPECT_EQ(std::count(names.begin(), names.end(), n), 1) << n;
   for (const ServoLawInfo& law : ServoLawRegistry()) {
     EXPECT_EQ(std::count(names.begin(), names.end(), law.name), 1) << law.name;
   }
