@@ -9,9 +9,11 @@
 #include <sstream>
 #include <vector>
 
+#include "control/law_variants.h"
 #include "control/servo_law.h"
 #include "core/error.h"
 #include "loop/servo_run.h"
+#include "loop/stop_policy.h"
 #include "perturb/perturbation_engine.h"
 #include "plant/mujoco_probe.h"
 #include "plant/servo_plant.h"
@@ -241,6 +243,32 @@ std::string ShapesHash() {
   return hash.Hex();
 }
 
+// The stop windows every law variant gets (each law's own time constant, docs/stop_rules.md),
+// under the default gains and under others: another law's gain, the adaptive gain, dom's 2 Hz
+// presets. A law's run at the defaults cannot see a change that only other gains expose.
+std::string StopWindowsHash() {
+  const std::vector<std::vector<std::string>> settings = {
+      {},
+      {"servo.moments.gain=0.4", "servo.weighted.gain=0.8", "servo.luminance.gain=20",
+       "servo.pgm.gain=25", "servo.dom.gain=0.3", "camera.rate_hz=25"},
+      {"servo.adaptive_gain.enabled=true"},
+      {"servo.dom.preset=2023_05", "camera.rate_hz=2"},
+  };
+  Hash h;
+  for (const LawVariant& v : LawVariants()) {
+    for (const std::vector<std::string>& more : settings) {
+      std::vector<std::string> sets = v.sets;
+      sets.insert(sets.end(), more.begin(), more.end());
+      const Scenario s = LoadDefaultScenario(sets);
+      const std::unique_ptr<ServoLaw> law = MakeServoLaw(s.servo);
+      h.Add(v.name);
+      h.Add(ToJson(MakeStopWindows(s.servo.stop, LawGain(*law, s.servo), 1.0 / s.camera.rate_hz))
+                .dump());
+    }
+  }
+  return h.Hex();
+}
+
 }  // namespace
 
 nlohmann::json BehaviourFingerprint() {
@@ -265,6 +293,7 @@ nlohmann::json BehaviourFingerprint() {
   entries["scene:worlds"] = WorldsHash();
   entries["depth_sensor"] = DepthSensorHash();
   entries["scene:shapes"] = ShapesHash();
+  entries["stop_windows"] = StopWindowsHash();
   return {{"version", kVersion}, {"entries", entries}};
 }
 
