@@ -41,31 +41,38 @@ def free_rows(data, zstar):
 
 def values(data, zstar):
     v = {}
-    if "scenes_gantry" not in data or "law_variants" not in data:
-        return v
     for key in ("scenes_gantry", "law_variants"):
+        if key not in data:
+            continue
         c = data[key]
         v["%s_runs" % key] = "%d" % c["runs_done"]
         v["%s_run_wall_s" % key] = "%.0f" % c["sum_of_run_wall_s"]
         for e in c["by_law"]:
             name = "%s_%s_%s" % (key, e["variant"], e["law"])
             v[name + "_successes"] = "%d/%d" % (e["successes"], e["runs"])
+    if "scenes_gantry" not in data:
+        return v
     free = free_rows(data, zstar)
     # The gantry against the free camera from the same scene, depth, law and pose.
     same = n = 0
-    causes, robot = {}, []
-    for k, r in keyed_rows(data, "scenes_gantry", zstar).items():
+    causes, robot, statuses = {}, {}, {}
+    for k, r in sorted(keyed_rows(data, "scenes_gantry", zstar).items()):
         f = free.get(k)
         if f:
             n += 1
             same += f["success"] == r["success"]
         if r["success"] != "1":
             causes[r["cause"]] = causes.get(r["cause"], 0) + 1
-            if r["cause"] == "robot":
-                robot.append("%s, %s, `%s`, pose %s" % (k[2], k[0], k[1], k[3]))
+            if r["cause"] == "robot":  # per scene and depth, per law
+                laws = robot.setdefault("%s, `%s`" % (k[0], k[1]), {})
+                laws[k[2]] = laws.get(k[2], 0) + 1
+                statuses[r["status"]] = statuses.get(r["status"], 0) + 1
     v["scenes_gantry_same_as_free"] = "%d of %d" % (same, n)
     v["scenes_gantry_causes"] = ", ".join("%s %d" % kv for kv in sorted(causes.items()))
-    v["scenes_gantry_robot_runs"] = "; ".join(robot) or "none"
+    v["scenes_gantry_robot_runs"] = "; ".join(
+        "%s: %s" % (scene, ", ".join("%s %d" % kv for kv in sorted(laws.items(), key=lambda kv: -kv[1])))
+        for scene, laws in sorted(robot.items(), key=lambda kv: -sum(kv[1].values()))) or "none"
+    v["scenes_gantry_robot_statuses"] = ", ".join("%s %d" % kv for kv in sorted(statuses.items()))
     return v
 
 
