@@ -5,6 +5,7 @@
 // feature names (features/dense_feature_list.inc), but pure luminance, which from that pose
 // crosses the target's plane (docs/results.md): a new family or spread joins by itself.
 #pragma once
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,9 @@ struct DirectLawCase {
   // public implementation's inverted image).
   bool arrives_at_640 = true;
 };
+
+// gtest prints a case by its name.
+inline void PrintTo(const DirectLawCase& c, std::ostream* os) { *os << c.name; }
 
 inline std::vector<DirectLawCase> DirectLawReferenceCases() {
   std::vector<DirectLawCase> cases;

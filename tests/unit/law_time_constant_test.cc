@@ -11,6 +11,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <memory>
+#include <ostream>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -42,6 +43,8 @@ struct WindowCase {
   std::vector<std::string> sets;
   double tau_s;  // the law's own: 1 / gain, or time_constant_s
 };
+
+void PrintTo(const WindowCase& c, std::ostream* os) { *os << c.name; }
 
 class LawTimeConstant : public ::testing::TestWithParam<WindowCase> {};
 
