@@ -8,6 +8,7 @@
 #include <memory>
 #include <set>
 
+#include "control/law_variants.h"
 #include "control/servo_law.h"
 #include "core/error.h"
 #include "py_args.h"
@@ -238,6 +239,23 @@ void BindLaws(py::module_& m) {
         py::arg("name"), "Removes a law that register_law added.");
   py::module_::import("atexit").attr("register")(py::cpp_function(&UnregisterAll));
   m.def("laws", &ServoLawNames, "Every law's name: the built-in ones, then the registered ones.");
+  m.def(
+      "law_variants",
+      [] {
+        py::list out;
+        for (const LawVariant& v : LawVariants()) {
+          py::dict d;
+          d["name"] = v.name;
+          d["law"] = v.law;
+          d["sets"] = v.sets;
+          d["description"] = v.description;
+          out.append(d);
+        }
+        return out;
+      },
+      "The law variants, as `pmvs laws --json` lists them: every built-in law at its defaults, "
+      "then the other names of the key its registry line names (pgm_fixed, dom_tchebichef, ...), "
+      "each {name, law, sets, description}; `sets` go to run(..., set=...) or a campaign.");
 }
 
 }  // namespace pmvs::python

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import pmvs
-from conftest import ROOT, SMALL
+from conftest import BINARY, ROOT, SMALL
 
 
 # The Python law of examples/python/moments_law.py: the paper's law on pmvs.features.
@@ -125,3 +125,20 @@ def test_python_exits_with_a_law_still_registered(tmp_path):
             "pmvs.register_law('left_registered', L)\n")
     p = subprocess.run([sys.executable, "-c", code], timeout=60, capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
+
+
+def test_law_variants_are_the_cli_list_and_their_sets_make_the_variant(tmp_path):
+    """pmvs.law_variants() is `pmvs laws --json`, and a variant's sets run it: pgm_fixed's
+    summary.json records the fixed spread (two frames on the ray-cast plant)."""
+    import subprocess
+    cli = json.loads(subprocess.run([BINARY, "laws", "--json"], check=True, capture_output=True,
+                                    text=True).stdout)
+    variants = pmvs.law_variants()
+    assert variants == cli
+    names = [v["name"] for v in variants]
+    assert names[:1] == ["moments"] and "pgm_fixed" in names and "dom_krawtchouk" in names
+    fixed = next(v for v in variants if v["name"] == "pgm_fixed")
+    r = pmvs.run(None, out=tmp_path / "fixed", set=fixed["sets"] + [
+        "robot.model=raycast", "camera.width=160", "camera.height=120", "servo.max_iterations=2"])
+    assert r.summary["law"] == "pgm"
+    assert r.summary["law_details"]["spread"] == "fixed"
