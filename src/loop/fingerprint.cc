@@ -193,7 +193,8 @@ std::string WorldsHash() {
 
 // perturbations.depth_sensor on a fixed depth map: a plane turned 40 degrees with a box 5 cm
 // proud of it, over three frames (noise, quantisation, edges, grazing incidence,
-// misregistration, latency), through the perturbation engine, as a servo run applies it.
+// misregistration, latency), then the desired view's map at teach, through the perturbation
+// engine, as a servo run applies them.
 std::string DepthSensorHash() {
   const Scenario s = LoadDefaultScenario(
       {"camera.width=96", "camera.height=72",
@@ -203,8 +204,7 @@ std::string DepthSensorHash() {
   const std::unique_ptr<PerturbationEngine> e =
       MakePerturbationEngine(s.perturbations, PerturbationContextOf(s), nullptr);
   const Intrinsics k = PinholeFromFovy(96, 72, s.camera.fovy_deg);
-  Hash h;
-  for (int it = 0; it < 3; ++it) {
+  auto map = [&](int it) {
     DepthImage d(72, 96);
     for (int v = 0; v < 72; ++v)
       for (int u = 0; u < 96; ++u) {
@@ -212,9 +212,18 @@ std::string DepthSensorHash() {
         const double z = 1 / ((std::sin(0.7) * x + std::cos(0.7)) / (0.8 + 0.01 * it));
         d(v, u) = static_cast<float>(u > 30 && u < 60 && v > 20 && v < 50 ? z - 0.05 : z);
       }
+    return d;
+  };
+  Hash h;
+  for (int it = 0; it < 3; ++it) {
+    DepthImage d = map(it);
     e->ProcessDepth(&d, it);
     for (Eigen::Index i = 0; i < d.size(); ++i) h.Add(d.data()[i]);
   }
+  // The desired view's depth at teach, as a law with servo.depth: desired or mean is taught it.
+  DepthImage taught = map(0);
+  e->ProcessTaughtDepth(&taught);
+  for (Eigen::Index i = 0; i < taught.size(); ++i) h.Add(taught.data()[i]);
   return h.Hex();
 }
 

@@ -140,6 +140,7 @@ void Teach(State& r, const TaughtView* seen = nullptr) {
     r.taught = *seen;
   } else if (depth) {
     r.camera.RenderGrayDepth(&r.taught.desired, &r.taught.depth);
+    r.perturb->ProcessTaughtDepth(&r.taught.depth);  // the same RGB-D camera takes it
   } else {
     r.taught.desired = r.camera.RenderGray();
   }

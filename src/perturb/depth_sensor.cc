@@ -3,7 +3,8 @@
 // the misregistration (rotation_deg and
 // shift_px, nearest pixel), noise of sigma = noise_z2 Z^2 on each return (seeded std::mt19937_64:
 // a seed gives bit-identical maps), quantisation of Z, then a latency queue of k frames. Pixels
-// without a return stay 0.
+// without a return stay 0. The desired view's map at teach goes through the same chain but the
+// latency, with noise from a second stream of the same seed.
 #include <cmath>
 #include <deque>
 #include <random>
@@ -17,7 +18,8 @@ namespace {
 
 class DepthSensor : public Perturbation {
  public:
-  DepthSensor(const DepthSensorPerturbation& p, const Intrinsics& k) : p_(p), k_(k), rng_(p.seed) {}
+  DepthSensor(const DepthSensorPerturbation& p, const Intrinsics& k)
+      : p_(p), k_(k), rng_(p.seed), taught_rng_(p.seed ^ 0x9e3779b97f4a7c15ull) {}
   // Both sides of a jump of more than edge_jump_m between 4-neighbours lose their return (a
   // neighbour without a return counts as a jump).
   void DropEdges(DepthImage* depth) const {
@@ -84,6 +86,17 @@ class DepthSensor : public Perturbation {
   }
 
   void ProcessDepth(DepthImage* depth, int) override {
+    Sense(depth, rng_);
+    if (p_.latency_frames <= 0) return;
+    queue_.push_back(*depth);
+    while (static_cast<int>(queue_.size()) > p_.latency_frames + 1) queue_.pop_front();
+    *depth = queue_.front();  // k frames old (the first frame until k frames have passed)
+  }
+  void ProcessTaughtDepth(DepthImage* depth) override { Sense(depth, taught_rng_); }
+
+ private:
+  // Everything but the latency, in the order of the file's comment.
+  void Sense(DepthImage* depth, std::mt19937_64& rng) const {
     if (p_.edge_jump_m > 0) DropEdges(depth);
     if (p_.grazing_deg < 90) DropGrazing(depth);
     if (p_.shift_px[0] != 0 || p_.shift_px[1] != 0 || p_.rotation_deg != 0) Misregister(depth);
@@ -97,20 +110,15 @@ class DepthSensor : public Perturbation {
         z[i] = 0;
         continue;
       }
-      if (p_.noise_z2 > 0) d += p_.noise_z2 * d * d * n(rng_);
+      if (p_.noise_z2 > 0) d += p_.noise_z2 * d * d * n(rng);
       if (q > 0) d = q * std::round(d / q);
       z[i] = d > 0 ? static_cast<float>(d) : 0.0f;
     }
-    if (p_.latency_frames <= 0) return;
-    queue_.push_back(*depth);
-    while (static_cast<int>(queue_.size()) > p_.latency_frames + 1) queue_.pop_front();
-    *depth = queue_.front();  // k frames old (the first frame until k frames have passed)
   }
 
- private:
   DepthSensorPerturbation p_;
   Intrinsics k_;  // the rendered camera's, whose rays the grazing angle is measured against
-  std::mt19937_64 rng_;
+  std::mt19937_64 rng_, taught_rng_;  // the frames' noise, the taught view's
   std::deque<DepthImage> queue_;
 };
 

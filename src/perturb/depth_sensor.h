@@ -1,6 +1,7 @@
 // Scenario key perturbations.depth_sensor (depth_sensor.cc): what an RGB-D camera's depth map
-// suffers, applied to each frame's rendered depth before a law sees it (servo.depth: current or
-// mean; docs/domain.md, "Depth").
+// suffers, applied to each rendered depth map before a law sees it: each frame's (servo.depth:
+// current or mean) and the desired view's at teach (desired or mean), the latter without the
+// latency (docs/domain.md, "Depth").
 #pragma once
 #include <cstdint>
 

@@ -35,6 +35,9 @@ class Perturbation {
   virtual void ProcessImage(GrayImage* image, int iteration) {}
   // The rendered depth (metres, 0 for no return) becomes what the depth sensor delivers.
   virtual void ProcessDepth(DepthImage* depth, int iteration) {}
+  // The same for the desired view's depth, taken once at teach: no latency, and its own random
+  // stream, so that the frames' depth is the same with or without it.
+  virtual void ProcessTaughtDepth(DepthImage* depth) {}
   // Controller side: what the law believes (intrinsics, Z*, the frame of its twist).
   virtual void ControllerIntrinsics(Intrinsics* k) const {}
   virtual void ControllerZstar(double* zstar) const {}

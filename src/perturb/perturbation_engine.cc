@@ -57,6 +57,9 @@ class Engine : public PerturbationEngine {
   void ProcessDepth(DepthImage* depth, int iteration) override {
     for (auto& p : parts_) p->ProcessDepth(depth, iteration);
   }
+  void ProcessTaughtDepth(DepthImage* depth) override {
+    for (auto& p : parts_) p->ProcessTaughtDepth(depth);
+  }
   Intrinsics ControllerIntrinsics(const Intrinsics& truth) const override {
     Intrinsics k = truth;
     for (const auto& p : parts_) p->ControllerIntrinsics(&k);

@@ -31,6 +31,9 @@ class PerturbationEngine {
   // The rendered depth (metres, 0 for no return) becomes what the depth sensor delivers at this
   // frame (perturbations.depth_sensor: range, noise, quantisation, latency), in place.
   virtual void ProcessDepth(DepthImage* depth, int iteration) = 0;
+  // The desired view's depth at teach, as the same sensor delivers it (no latency; a random
+  // stream of its own, so that each frame's depth is unchanged by it), in place.
+  virtual void ProcessTaughtDepth(DepthImage* depth) = 0;
   // The intrinsics the controller uses (calibration errors), from the true ones.
   virtual Intrinsics ControllerIntrinsics(const Intrinsics& truth) const = 0;
   // The Z* the controller uses (calibration error on Z*).

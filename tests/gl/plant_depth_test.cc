@@ -10,6 +10,8 @@
 
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "core/plane_warp.h"
 #include "io/png_codec.h"
@@ -108,6 +110,44 @@ DecodedImage ReadPng(const std::string& path) {
   std::stringstream bytes;
   bytes << in.rdbuf();
   return DecodePng(path, bytes.str(), PngRead::kUnchanged);
+}
+
+// perturbations.depth_sensor reaches the desired view's depth at teach too (servo.depth: desired),
+// without its latency: desired_depth.png, the map the law was taught with, is the render
+// quantised to the sensor's 50 mm steps; and a sensor that returns nothing beyond 0.5 m leaves
+// the law no depth to teach with, so the run stops at its first frame, singular.
+TEST(PlantDepth, TheDepthSensorTakesTheDesiredViewsDepthToo) {
+  const std::vector<std::string> base = {"robot.model=raycast", "camera.width=160",
+                                         "camera.height=120", "servo.law=luminance",
+                                         "servo.depth=desired", "output.depth_frames=true",
+                                         "output.frame_every=0", "servo.max_iterations=3"};
+  std::vector<std::string> sets = base;
+  sets.push_back("perturbations.depth_sensor={quantize_mm: 50, latency_frames: 2}");
+  const Scenario sc = LoadDefaultScenario(sets);
+  RunOptions o;
+  o.out_dir = test::ScratchDir("taught_depth");
+  o.progress = false;
+  RunServo(sc, o);
+  std::unique_ptr<ServoPlant> p = MakeServoPlant(sc);
+  p->PlaceCamera(p->world_T_target() * DesiredTargetPose(sc).inverse());
+  GrayImage gray;
+  DepthImage depth;
+  p->RenderGrayDepth(&gray, &depth);
+  const DecodedImage png = ReadPng(o.out_dir + "/desired_depth.png");
+  int off = 0;
+  for (int v = 0; v < 120; ++v)
+    for (int u = 0; u < 160; ++u)
+      off += static_cast<long>(png.Sample(u, v, 0)) != 50 * std::lround(depth(v, u) / 0.05);
+  EXPECT_EQ(off, 0);
+  EXPECT_EQ(png.Sample(80, 60, 0) % 50, 0u);
+
+  sets = base;
+  sets.push_back("perturbations.depth_sensor={max_range_m: 0.5}");
+  RunOptions none = o;
+  none.out_dir = test::ScratchDir("taught_depth_none");
+  const RunResult r = RunServo(LoadDefaultScenario(sets), none);
+  EXPECT_EQ(r.summary["status"], "singular") << r.summary["message"];
+  EXPECT_LE(r.iterations, 1);
 }
 
 // output.depth_frames: desired_depth.png and frames/depth_NNNNN.png, 16-bit millimetres, equal to

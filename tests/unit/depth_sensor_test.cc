@@ -43,6 +43,34 @@ TEST(DepthSensor, NoiseGrowsAsZSquared) {
   EXPECT_EQ((x - y).abs().maxCoeff(), 0.0f);
 }
 
+// The desired view's depth at teach: the same faults but no latency, and noise from a stream of
+// its own, so each frame's depth is the same whether or not a view was taught.
+TEST(DepthSensor, TheTaughtDepthHasTheFaultsButNeitherTheLatencyNorTheFramesNoise) {
+  const std::string sensor = "{noise_z2: 0.002, quantize_mm: 5, max_range_m: 2, latency_frames: 2, seed: 4}";
+  auto e = Engine(sensor);
+  DepthImage t(1, 3);
+  t << 0.8123f, 1.9f, 2.5f;
+  e->ProcessTaughtDepth(&t);  // at once, not 2 frames late
+  EXPECT_EQ(t(0, 2), 0.0f);   // beyond max_range_m
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_GT(t(0, i), 0.0f);
+    EXPECT_NEAR(t(0, i) / 0.005, std::round(t(0, i) / 0.005), 1e-3) << i;  // on the 5 mm steps
+  }
+  auto taught = Engine(sensor), fresh = Engine(sensor);
+  DepthImage view = DepthImage::Constant(40, 40, 0.8f);
+  taught->ProcessTaughtDepth(&view);
+  for (int frame = 0; frame < 4; ++frame) {
+    DepthImage a = DepthImage::Constant(40, 40, 0.8f + 0.01f * frame), b = a;
+    taught->ProcessDepth(&a, frame);
+    fresh->ProcessDepth(&b, frame);
+    EXPECT_EQ((a - b).abs().maxCoeff(), 0.0f) << frame;
+  }
+  // Its noise is not the first frame's.
+  DepthImage first = DepthImage::Constant(40, 40, 0.8f);
+  Engine(sensor)->ProcessDepth(&first, 0);
+  EXPECT_GT((view - first).abs().maxCoeff(), 0.0f);
+}
+
 TEST(DepthSensor, RangeQuantisationAndLatency) {
   auto e = Engine("{quantize_mm: 5, min_range_m: 0.3, max_range_m: 2, latency_frames: 1}");
   DepthImage d(1, 5);
