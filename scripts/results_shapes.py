@@ -7,14 +7,16 @@ scripts/3d_scenes_template.md): every law on the non-planar targets, from
   docs/rgbd_3d/       pmvs campaign scenarios/campaigns/rgbd_3d.yaml (dom under the RGB-D faults)
   docs/relief_gantry/ pmvs campaign scenarios/campaigns/relief_gantry.yaml (the relief, gantry)
 and, through scripts/results_scenes_gantry_variants.py, the other scenes on the gantry and the
-other law variants on every scene.
+other law variants on every scene, through scripts/results_rgbd.py, every law under the RGB-D
+faults.
 A variant's scene and depth model are read from its `set` in the campaign's config, never from its
 name. Medians are of the successes, as summary.json gives them."""
 import json
 import os
 import subprocess
 
-import results_scenes_gantry_variants as more  # it imports this module back, inside functions only
+import results_rgbd as rgbd  # these import this module back, inside functions only
+import results_scenes_gantry_variants as more
 
 RELIEF = "docs/relief_sweep"
 SCENES = "docs/scenes_3d"
@@ -45,6 +47,7 @@ def load(root, read_csv, read_json):
             data[key] = read_json(folder + "/summary.json")
             data[key + "_rows"] = read_csv(folder + "/results.csv")
     data.update(more.load(root, read_csv, read_json))
+    data.update(rgbd.load(root, read_csv, read_json))
     return data
 
 
@@ -345,6 +348,7 @@ def values(data, root, read_csv):
     pairs = [x for _, _, ps in flat_pairs(data) for x in ps]
     v["flat_same"] = "%d of %d" % (sum(f["success"] == z["success"] for f, z in pairs), len(pairs))
     v.update(more.values(data, zstar_m(root)))
+    v.update(rgbd.values(data, zstar_m(root)))
     return v
 
 
@@ -374,4 +378,5 @@ def tables(markdown, root):
         "rgbd_3d": lambda d: table_rgbd(d, zstar, markdown),
         "relief_gantry": lambda d: table_grid(d, "gantry", zstar, markdown),
         **more.tables(markdown, zstar),
+        **rgbd.tables(markdown, zstar),
     }
