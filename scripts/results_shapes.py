@@ -8,14 +8,15 @@ scripts/3d_scenes_template.md): every law on the non-planar targets, from
   docs/relief_gantry/ pmvs campaign scenarios/campaigns/relief_gantry.yaml (the relief, gantry)
 and, through scripts/results_scenes_gantry_variants.py, the other scenes on the gantry and the
 other law variants on every scene, through scripts/results_rgbd.py, every law under the RGB-D
-faults.
+faults, and through scripts/results_relief_200.py, the relief from 200 poses.
 A variant's scene and depth model are read from its `set` in the campaign's config, never from its
 name. Medians are of the successes, as summary.json gives them."""
 import json
 import os
 import subprocess
 
-import results_rgbd as rgbd  # these import this module back, inside functions only
+import results_relief_200 as r200  # these import this module back, inside functions only
+import results_rgbd as rgbd
 import results_scenes_gantry_variants as more
 
 RELIEF = "docs/relief_sweep"
@@ -48,6 +49,7 @@ def load(root, read_csv, read_json):
             data[key + "_rows"] = read_csv(folder + "/results.csv")
     data.update(more.load(root, read_csv, read_json))
     data.update(rgbd.load(root, read_csv, read_json))
+    data.update(r200.load(root, read_csv, read_json))
     return data
 
 
@@ -349,6 +351,7 @@ def values(data, root, read_csv):
     v["flat_same"] = "%d of %d" % (sum(f["success"] == z["success"] for f, z in pairs), len(pairs))
     v.update(more.values(data, zstar_m(root)))
     v.update(rgbd.values(data, zstar_m(root)))
+    v.update(r200.values(data, zstar_m(root)))
     return v
 
 
@@ -379,4 +382,5 @@ def tables(markdown, root):
         "relief_gantry": lambda d: table_grid(d, "gantry", zstar, markdown),
         **more.tables(markdown, zstar),
         **rgbd.tables(markdown, zstar),
+        **r200.tables(markdown, zstar),
     }
