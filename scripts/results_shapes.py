@@ -8,14 +8,14 @@ scripts/3d_scenes_template.md): every law on the non-planar targets, from
   docs/relief_gantry/ pmvs campaign scenarios/campaigns/relief_gantry.yaml (the relief, gantry)
 and, through scripts/results_scenes_gantry_variants.py, the other scenes on the gantry and the
 other law variants on every scene, through scripts/results_rgbd.py, every law under the RGB-D
-faults, and through scripts/results_relief_200.py, the relief from 200 poses.
+faults, and through scripts/results_200_poses.py, the scenes from 200 poses.
 A variant's scene and depth model are read from its `set` in the campaign's config, never from its
 name. Medians are of the successes, as summary.json gives them."""
 import json
 import os
 import subprocess
 
-import results_relief_200 as r200  # these import this module back, inside functions only
+import results_200_poses as r200  # these import this module back, inside functions only
 import results_rgbd as rgbd
 import results_scenes_gantry_variants as more
 

@@ -1,0 +1,63 @@
+"""docs/3d_scenes.md's tables of the scenes from 200 poses (scripts/results renders them, through
+scripts/results_shapes.py), each law against the same scene, depth and law from the 15-pose
+campaigns (relief_sweep, scenes_3d, worlds_3d):
+  docs/relief_200/   pmvs campaign scenarios/campaigns/relief_200.yaml (the relief at 10 %)
+  docs/scenes_200/   pmvs campaign scenarios/campaigns/scenes_200.yaml (blocks, fold 120 deg,
+                     cylinder, the torus world)"""
+import os
+
+import results_shapes as rs
+
+CAMPAIGNS = {"relief_200": ("docs/relief_200", ["relief"]),
+             "scenes_200": ("docs/scenes_200", ["scenes", "worlds"])}
+
+
+def load(root, read_csv, read_json):
+    data = {}
+    for key, (folder, _) in CAMPAIGNS.items():
+        if os.path.exists(os.path.join(root, folder, "summary.json")):
+            data[key] = read_json(folder + "/summary.json")
+    return data
+
+
+def values(data, zstar):
+    v = {}
+    for key in CAMPAIGNS:
+        if key in data:
+            v[key + "_runs"] = "%d" % data[key]["runs_done"]
+            v[key + "_run_wall_s"] = "%.0f" % data[key]["sum_of_run_wall_s"]
+    return v
+
+
+def table(data, key, zstar, markdown):
+    """Per scene and law: successes of 200 with the Wilson 95 % interval, median error and
+    iterations; the 15-pose count of the same scene, depth and law; and whether that count's rate
+    lies in the 200-pose interval."""
+    c = data[key]
+    small = {}
+    for ref in CAMPAIGNS[key][1]:
+        if ref not in data:
+            continue
+        for e in data[ref]["by_law"]:
+            small[(rs.scene_of(data[ref], e["variant"], zstar)[1],
+                   rs.depth_of(data[ref], e["variant"]), e["law"])] = e
+    rows = []
+    for e in sorted(c["by_law"], key=lambda e: rs.scene_of(c, e["variant"], zstar)[0]):
+        scene = rs.scene_of(c, e["variant"], zstar)[1]
+        s = small.get((scene, rs.depth_of(c, e["variant"]), e["law"]))
+        lo, hi = e["wilson95"]
+        rate = s["successes"] / s["runs"] if s else float("nan")
+        rows.append([scene, e["law"], "%d/%d [%.2f, %.2f]" % (e["successes"], e["runs"], lo, hi),
+                     rs.cell(e).split(", ", 1)[1] if e["successes"] else "-",
+                     "%d/%d" % (s["successes"], s["runs"]) if s else "-",
+                     "yes" if s and lo <= rate <= hi else "no"])
+    heads = ["scene", "law", "200 poses: successes [Wilson 95 %]", "median error, iterations",
+             "15 poses", "15-pose rate inside the interval"]
+    if key == "relief_200":  # one scene: no scene column
+        heads, rows = heads[1:], [r[1:] for r in rows]
+    cols = [(h, (lambda i: lambda r: r[i])(i)) for i, h in enumerate(heads)]
+    return markdown(cols, rows)
+
+
+def tables(markdown, zstar):
+    return {key: (lambda k: lambda d: table(d, k, zstar, markdown))(key) for key in CAMPAIGNS}
