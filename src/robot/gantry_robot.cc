@@ -3,6 +3,8 @@
 // (robot/control_callback.h: damped pseudo-inverse of the site Jacobian, position and velocity
 // limits, gravity compensation); the velocity servos then track those joint velocities.
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "core/error.h"
 #include "robot/control_callback.h"
@@ -59,6 +61,36 @@ class GantryRobot : public RobotModel {
   std::unique_ptr<ScopedControlCallback> callback_;
 };
 
+// Scales the velocity servos' kv (force = kv (ctrl - qdot): gainprm[0] = kv, biasprm[2] = -kv) by
+// robot.servo_stiffness, and checks that Euler can integrate each servo: the explicit step
+// qdot += h kv (ctrl - qdot) / M multiplies the velocity error by 1 - kv h / M, which rings from
+// kv h / M = 1 and grows without bound from 2; M is the joint's diagonal inertia at qpos0
+// (armature included), so M / kv is the servo's time constant (docs/robot_models.md, "The servos'
+// lag").
+void ScaleServos(mjModel* m, const RobotConfig& robot) {
+  double worst = 0;
+  int worst_joint = -1;
+  for (int a = 0; a < m->nu; ++a) {
+    if (m->actuator_trntype[a] != mjTRN_JOINT || m->actuator_biastype[a] != mjBIAS_AFFINE) continue;
+    m->actuator_gainprm[a * mjNGAIN] *= robot.servo_stiffness;
+    m->actuator_biasprm[a * mjNBIAS + 2] *= robot.servo_stiffness;
+    const int joint = m->actuator_trnid[2 * a];
+    const double step = m->actuator_gainprm[a * mjNGAIN] * m->opt.timestep /
+                        m->dof_M0[m->jnt_dofadr[joint]];
+    if (step > worst) worst = step, worst_joint = joint;
+  }
+  if (worst >= 2) {
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "robot.servo_stiffness: %g with physics.timestep %g makes joint %s's servo step "
+                  "kv timestep / M = %.3g, which Euler cannot integrate (it needs < 2): set "
+                  "physics.timestep below %.3g",
+                  robot.servo_stiffness, m->opt.timestep, mj_id2name(m, mjOBJ_JOINT, worst_joint),
+                  worst, 2 * m->opt.timestep / worst);
+    throw InputError(buf);
+  }
+}
+
 }  // namespace
 
 std::unique_ptr<RobotModel> MakeGantryRobot(mjModel* m, mjData* d, int site_id,
@@ -72,6 +104,7 @@ std::unique_ptr<RobotModel> MakeGantryRobot(mjModel* m, mjData* d, int site_id,
                      "twist saturation (its joints have robot.joint_velocity_limit); use "
                      "free_camera");
   }
+  ScaleServos(m, robot);
   return std::make_unique<GantryRobot>(m, d, site_id, robot, physics);
 }
 

@@ -22,6 +22,11 @@ struct RobotConfig {
   std::string model = "gantry";
   Vector6d joint_velocity_limit = (Vector6d() << 0.5, 0.5, 0.5, 1, 1, 1).finished();
   double damping = 1e-3;  // damped least squares on the Jacobian
+  // gantry: the factor on every velocity servo's kv (models/gantry.xml), so each joint tracks its
+  // commanded velocity with time constant M / (servo_stiffness kv) (docs/robot_models.md, "The
+  // servos' lag"). Euler integrates a servo only while servo_stiffness kv timestep / M < 2: the
+  // gantry refuses a stiffness or timestep that breaks it.
+  double servo_stiffness = 1;
   // free_camera: the commanded twist is scaled down, all components alike, so that no
   // translation component exceeds max_linear_speed (m/s) and no rotation component
   // max_angular_speed (rad/s), as ViSP's vpRobot::saturateVelocities does for vpSimulatorCamera

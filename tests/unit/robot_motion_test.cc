@@ -110,6 +110,47 @@ TEST(RobotMotion, GantryTwistTrackingOnTheRealPhysicsPath) {
   }
 }
 
+// robot.servo_stiffness (docs/robot_models.md, "The servos' lag"): from rest, a held vz moves only
+// the z slide, whose servo (force = s kv (ctrl - qdot), gravity compensated) Euler integrates as
+// qdot_n = c (1 - r^n), r = 1 - h / tau, tau = M / (s kv), and the position with the new
+// velocity: after n steps the slide has travelled c (n h - tau r (1 - r^n)). The camera pose that
+// a frame renders and judges is the kinematics before the frame's last step (n = N - 1), so over
+// the frame the camera falls short of the command by c tau, whatever h. A stiffness that Euler
+// cannot integrate (kv h / M >= 2) is refused.
+TEST(RobotMotion, GantryServoLagIsTheClosedFormOfItsTimeConstant) {
+  const double c = 0.05;
+  const Vector6d vz = (Vector6d() << 0, 0, c, 0, 0, 0).finished();
+  for (const auto& [stiffness, timestep] :
+       std::vector<std::pair<double, double>>{{1, 0.002}, {10, 0.0002}, {0.5, 0.002}}) {
+    Rig r = MakeRig("gantry", {"robot.servo_stiffness=" + std::to_string(stiffness),
+                               "physics.timestep=" + std::to_string(timestep)});
+    const mjModel* m = r.scene.model.get();
+    const int z = mj_name2id(m, mjOBJ_JOINT, "z"), act = mj_name2id(m, mjOBJ_ACTUATOR, "z");
+    ASSERT_GE(z, 0);
+    ASSERT_GE(act, 0);
+    const double kv = m->actuator_gainprm[act * mjNGAIN];
+    EXPECT_DOUBLE_EQ(kv, stiffness * 5000);  // models/gantry.xml's kv of z, scaled
+    const double tau = m->dof_M0[m->jnt_dofadr[z]] / kv, h = m->opt.timestep;
+    const int n = static_cast<int>(std::lround(1.0 / 30 / h));
+    const double rr = 1 - h / tau;
+    auto travel = [&](int k) { return c * (k * h - tau * rr * (1 - std::pow(rr, k))); };
+    const double qz0 = r.robot->JointPositions()(2);
+    const FrameMotion f = r.robot->Move(vz, 1.0 / 30);
+    const double joint = qz0 - r.robot->JointPositions()(2);  // camera +z looks down: joint -z
+    EXPECT_NEAR(joint, travel(n), 1e-3 * travel(n)) << "stiffness " << stiffness;
+    const double camera = f.achieved(2) * n * h;
+    EXPECT_NEAR(camera, travel(n - 1), 0.01 * travel(n - 1)) << "stiffness " << stiffness;
+    EXPECT_NEAR(c * n * h - camera, c * tau, 0.03 * c * tau) << "stiffness " << stiffness;
+  }
+  try {
+    MakeRig("gantry", {"robot.servo_stiffness=10"});
+    ADD_FAILURE() << "a servo step kv h / M >= 2 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("robot.servo_stiffness: 10 with physics.timestep 0.002"),
+              std::string::npos) << e.what();
+  }
+}
+
 // Two gantries in one process, stepped alternately frame by frame, move exactly as each does
 // alone: the control callback finds each world's held twist from the mjData it is called with.
 TEST(RobotMotion, TwoWorldsSteppedAlternatelyMoveAsEachAlone) {
