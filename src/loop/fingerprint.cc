@@ -133,8 +133,9 @@ std::string RaycastHash() {
 
 // A MuJoCo robot model moved by a fixed sequence of twists, without a renderer
 // (plant/mujoco_probe.h).
-std::string RobotHash(const std::string& model) {
-  const Scenario s = LoadDefaultScenario({"robot.model=" + model});
+std::string RobotHash(const std::string& model, std::vector<std::string> sets = {}) {
+  sets.insert(sets.begin(), "robot.model=" + model);
+  const Scenario s = LoadDefaultScenario(sets);
   std::unique_ptr<PlantCarrier> robot = MakeMujocoCarrier(s);
   robot->PlaceCamera(BodyToCvTarget(TargetWorldPose(s)) * InitialTargetPose(s).inverse());
   Hash h;
@@ -298,6 +299,10 @@ nlohmann::json BehaviourFingerprint() {
     if (model != kRaycastModel) entries["robot:" + model] = RobotHash(model);
   }
   entries["robot:raycast"] = RaycastHash();
+  // The gantry with other servo gains on a finer step (robot.servo_stiffness), which the default
+  // entry does not reach.
+  entries["robot:gantry_servos"] =
+      RobotHash("gantry", {"robot.servo_stiffness=10", "physics.timestep=0.0002"});
   entries["world"] = WorldPerturbationHash();
   entries["scene:worlds"] = WorldsHash();
   entries["depth_sensor"] = DepthSensorHash();
