@@ -8,7 +8,8 @@ scripts/3d_scenes_template.md): every law on the non-planar targets, from
   docs/relief_gantry/ pmvs campaign scenarios/campaigns/relief_gantry.yaml (the relief, gantry)
 and, through scripts/results_scenes_gantry_variants.py, the other scenes on the gantry and the
 other law variants on every scene, through scripts/results_rgbd.py, every law under the RGB-D
-faults, and through scripts/results_200_poses.py, the scenes from 200 poses.
+faults, through scripts/results_200_poses.py, the scenes from 200 poses, and through
+scripts/results_gantry_lag.py, the gantry's lag on the fold.
 A variant's scene and depth model are read from its `set` in the campaign's config, never from its
 name. Medians are of the successes, as summary.json gives them."""
 import json
@@ -16,6 +17,7 @@ import os
 import subprocess
 
 import results_200_poses as r200  # these import this module back, inside functions only
+import results_gantry_lag as lag
 import results_rgbd as rgbd
 import results_scenes_gantry_variants as more
 
@@ -50,6 +52,7 @@ def load(root, read_csv, read_json):
     data.update(more.load(root, read_csv, read_json))
     data.update(rgbd.load(root, read_csv, read_json))
     data.update(r200.load(root, read_csv, read_json))
+    data.update(lag.load(root, read_csv, read_json))
     return data
 
 
@@ -352,6 +355,7 @@ def values(data, root, read_csv):
     v.update(more.values(data, zstar_m(root)))
     v.update(rgbd.values(data, zstar_m(root)))
     v.update(r200.values(data, zstar_m(root)))
+    v.update(lag.values(data))
     return v
 
 
@@ -383,4 +387,5 @@ def tables(markdown, root):
         **more.tables(markdown, zstar),
         **rgbd.tables(markdown, zstar),
         **r200.tables(markdown, zstar),
+        **lag.tables(markdown),
     }
