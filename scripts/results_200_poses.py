@@ -3,13 +3,17 @@ scripts/results_shapes.py), each law against the same scene, depth and law from 
 campaigns (relief_sweep, scenes_3d, worlds_3d):
   docs/relief_200/   pmvs campaign scenarios/campaigns/relief_200.yaml (the relief at 10 %)
   docs/scenes_200/   pmvs campaign scenarios/campaigns/scenes_200.yaml (blocks, fold 120 deg,
-                     cylinder, the torus world)"""
+                     cylinder, the torus world)
+  docs/plane_200/    pmvs campaign scenarios/campaigns/plane_200.yaml (the relief at 10 % and the
+                     fold at 120 deg under servo.depth plane, against the two above pose for pose)"""
 import os
 
 import results_shapes as rs
+from results_stats import paired
 
 CAMPAIGNS = {"relief_200": ("docs/relief_200", ["relief"]),
-             "scenes_200": ("docs/scenes_200", ["scenes", "worlds"])}
+             "scenes_200": ("docs/scenes_200", ["scenes", "worlds"]),
+             "plane_200": ("docs/plane_200", [])}
 
 
 def load(root, read_csv, read_json):
@@ -17,6 +21,7 @@ def load(root, read_csv, read_json):
     for key, (folder, _) in CAMPAIGNS.items():
         if os.path.exists(os.path.join(root, folder, "summary.json")):
             data[key] = read_json(folder + "/summary.json")
+            data[key + "_rows"] = read_csv(folder + "/results.csv")
     return data
 
 
@@ -26,6 +31,10 @@ def values(data, zstar):
         if key in data:
             v[key + "_runs"] = "%d" % data[key]["runs_done"]
             v[key + "_run_wall_s"] = "%.0f" % data[key]["sum_of_run_wall_s"]
+            for e in data[key]["by_law"]:
+                v["%s_%s_%s_successes" % (key, e["variant"], e["law"])] = "%d/%d" % (
+                    e["successes"], e["runs"])
+    v["poses_200_same"] = "the same" if same_poses(data) else "NOT the same"
     return v
 
 
@@ -59,5 +68,45 @@ def table(data, key, zstar, markdown):
     return markdown(cols, rows)
 
 
+def table_plane(data, zstar, markdown):
+    """Per scene and law: successes from 200 poses with servo.depth plane and with desired, and
+    the poses where only one of them arrives, with the exact McNemar p. The two runs of a pose
+    start from the same sampled displacement: the same sampler and seed."""
+    c = data["plane_200"]
+    desired = {}  # (scene, law) -> (rows, variant) of the desired-view runs
+    for key in ("relief_200", "scenes_200"):
+        for e in data[key]["by_law"]:
+            if rs.depth_of(data[key], e["variant"]) == "desired":
+                desired[(rs.scene_of(data[key], e["variant"], zstar)[1], e["law"])] = \
+                    (data[key + "_rows"], e["variant"], e)
+    rows = []
+    for e in sorted(c["by_law"], key=lambda e: rs.scene_of(c, e["variant"], zstar)[0]):
+        scene = rs.scene_of(c, e["variant"], zstar)[1]
+        d_rows, d_variant, d = desired[(scene, e["law"])]
+        only_plane, only_desired, p = paired(data["plane_200_rows"], e["law"], e["variant"],
+                                             d_rows, e["law"], d_variant)
+        rows.append([scene, e["law"], "%d/%d" % (e["successes"], e["runs"]),
+                     "%d/%d" % (d["successes"], d["runs"]), "%d" % only_desired,
+                     "%d" % only_plane, "%.2g" % p])
+    heads = ["scene", "law", "`plane`", "`desired`", "poses only `desired` arrives from",
+             "only `plane`", "McNemar p"]
+    cols = [(h, (lambda i: lambda r: r[i])(i)) for i, h in enumerate(heads)]
+    return markdown(cols, rows)
+
+
+def same_poses(data):
+    """Whether every pose of the 200-pose campaigns is the same displacement in each."""
+    keys = ("dT_x_m", "dT_y_m", "dT_z_m", "dR_x_deg", "dR_y_deg", "dR_z_deg")
+    seen = {}
+    for key in CAMPAIGNS:
+        for r in data.get(key + "_rows", []):
+            if seen.setdefault(r["pose"], tuple(r[k] for k in keys)) != tuple(r[k] for k in keys):
+                return False
+    return True
+
+
 def tables(markdown, zstar):
-    return {key: (lambda k: lambda d: table(d, k, zstar, markdown))(key) for key in CAMPAIGNS}
+    t = {key: (lambda k: lambda d: table(d, k, zstar, markdown))(key)
+         for key in ("relief_200", "scenes_200")}
+    t["plane_200"] = lambda d: table_plane(d, zstar, markdown)
+    return t

@@ -11,7 +11,9 @@ import statistics
 import results_shapes as rs
 
 FOLDER = "docs/gantry_lag"
-TIMESTEP, STIFFNESS, TAU_MS = 0.002, 1.0, 3.4  # the scenario's defaults; the z slide's M / kv
+# The scenario's physics.timestep and robot.servo_stiffness defaults, and the z slide's M / kv in
+# models/gantry.xml at stiffness 1 (docs/robot_models.md, "The servos' lag").
+TIMESTEP, STIFFNESS, TAU_MS = 0.002, 1.0, 3.4
 
 
 def load(root, read_csv, read_json):
@@ -43,6 +45,7 @@ def values(data):
         v["gantry_lag_%s_%s_successes" % (e["variant"], e["law"])] = "%d/%d" % (e["successes"],
                                                                                  e["runs"])
     # The gain-30 gantry runs against scenes_gantry's, the same scenario run for run.
+    v["gantry_lag_same_as_scenes_gantry"] = "(scenes_gantry missing)"
     if "scenes_gantry_rows" in data:
         old = {(r["law"], r["pose"]): r for r in data["scenes_gantry_rows"]
                if rs.settings(data["scenes_gantry"], r["variant"]).get("target.shape.angle_deg")
@@ -76,8 +79,8 @@ def table(data, markdown):
                      if r["variant"] == v["name"] and r["law"] == law
                      and r["tracking_median"] not in ("", "nan")]
             err = ", %.2g mm" % e["median_final_translation_mm"] if e["successes"] else ""
-            row.append("%d/%d%s; tracking %.2g" % (e["successes"], e["runs"], err,
-                                                  statistics.median(track)))
+            row.append("%d/%d%s; tracking %s" % (e["successes"], e["runs"], err,
+                                                "%.2g" % statistics.median(track) if track else "-"))
         rows.append(row)
     heads = ["robot", "luminance gain", "camera delay (physics.timestep)",
              "servo time constant (z slide)"] + laws

@@ -66,12 +66,23 @@ class GantryRobot : public RobotModel {
 // qdot += h kv (ctrl - qdot) / M multiplies the velocity error by 1 - kv h / M, which rings from
 // kv h / M = 1 and grows without bound from 2; M is the joint's diagonal inertia at qpos0
 // (armature included), so M / kv is the servo's time constant (docs/robot_models.md, "The servos'
-// lag").
+// lag"). The wrist's inertia changes with its pose by a few percent, so the limit is kept at
+// kMaxServoStep, a tenth below 2.
+constexpr double kMaxServoStep = 1.8;
+
+bool IsVelocityServo(const mjModel* m, int a) {
+  const mjtNum* gain = m->actuator_gainprm + a * mjNGAIN;
+  const mjtNum* bias = m->actuator_biasprm + a * mjNBIAS;
+  return m->actuator_trntype[a] == mjTRN_JOINT && m->actuator_gaintype[a] == mjGAIN_FIXED &&
+         m->actuator_biastype[a] == mjBIAS_AFFINE && bias[0] == 0 && bias[1] == 0 &&
+         gain[0] > 0 && gain[0] == -bias[2] && m->actuator_gear[6 * a] == 1;
+}
+
 void ScaleServos(mjModel* m, const RobotConfig& robot) {
   double worst = 0;
   int worst_joint = -1;
   for (int a = 0; a < m->nu; ++a) {
-    if (m->actuator_trntype[a] != mjTRN_JOINT || m->actuator_biastype[a] != mjBIAS_AFFINE) continue;
+    if (!IsVelocityServo(m, a)) continue;
     m->actuator_gainprm[a * mjNGAIN] *= robot.servo_stiffness;
     m->actuator_biasprm[a * mjNBIAS + 2] *= robot.servo_stiffness;
     const int joint = m->actuator_trnid[2 * a];
@@ -79,14 +90,15 @@ void ScaleServos(mjModel* m, const RobotConfig& robot) {
                         m->dof_M0[m->jnt_dofadr[joint]];
     if (step > worst) worst = step, worst_joint = joint;
   }
-  if (worst >= 2) {
+  if (worst >= kMaxServoStep) {
+    const char* name = mj_id2name(m, mjOBJ_JOINT, worst_joint);
     char buf[320];
     std::snprintf(buf, sizeof buf,
                   "robot.servo_stiffness: %g with physics.timestep %g makes joint %s's servo step "
-                  "kv timestep / M = %.3g, which Euler cannot integrate (it needs < 2): set "
+                  "kv timestep / M = %.3g, which Euler cannot integrate (it needs < %g): set "
                   "physics.timestep below %.3g",
-                  robot.servo_stiffness, m->opt.timestep, mj_id2name(m, mjOBJ_JOINT, worst_joint),
-                  worst, 2 * m->opt.timestep / worst);
+                  robot.servo_stiffness, m->opt.timestep, name ? name : "(unnamed)", worst,
+                  kMaxServoStep, kMaxServoStep * m->opt.timestep / worst);
     throw InputError(buf);
   }
 }

@@ -25,7 +25,7 @@ struct RobotConfig {
   // gantry: the factor on every velocity servo's kv (models/gantry.xml), so each joint tracks its
   // commanded velocity with time constant M / (servo_stiffness kv) (docs/robot_models.md, "The
   // servos' lag"). Euler integrates a servo only while servo_stiffness kv timestep / M < 2: the
-  // gantry refuses a stiffness or timestep that breaks it.
+  // gantry refuses a stiffness or timestep that comes within a tenth of it.
   double servo_stiffness = 1;
   // free_camera: the commanded twist is scaled down, all components alike, so that no
   // translation component exceeds max_linear_speed (m/s) and no rotation component

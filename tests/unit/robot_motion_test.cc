@@ -116,7 +116,7 @@ TEST(RobotMotion, GantryTwistTrackingOnTheRealPhysicsPath) {
 // velocity: after n steps the slide has travelled c (n h - tau r (1 - r^n)). The camera pose that
 // a frame renders and judges is the kinematics before the frame's last step (n = N - 1), so over
 // the frame the camera falls short of the command by c tau, whatever h. A stiffness that Euler
-// cannot integrate (kv h / M >= 2) is refused.
+// cannot integrate (kv h / M within a tenth of 2) is refused.
 TEST(RobotMotion, GantryServoLagIsTheClosedFormOfItsTimeConstant) {
   const double c = 0.05;
   const Vector6d vz = (Vector6d() << 0, 0, c, 0, 0, 0).finished();
@@ -144,7 +144,7 @@ TEST(RobotMotion, GantryServoLagIsTheClosedFormOfItsTimeConstant) {
   }
   try {
     MakeRig("gantry", {"robot.servo_stiffness=10"});
-    ADD_FAILURE() << "a servo step kv h / M >= 2 was accepted";
+    ADD_FAILURE() << "a servo step kv h / M of 7.6 was accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("robot.servo_stiffness: 10 with physics.timestep 0.002"),
               std::string::npos) << e.what();
