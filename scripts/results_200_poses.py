@@ -5,7 +5,8 @@ campaigns (relief_sweep, scenes_3d, worlds_3d):
   docs/scenes_200/   pmvs campaign scenarios/campaigns/scenes_200.yaml (blocks, fold 120 deg,
                      cylinder, the torus world)
   docs/plane_200/    pmvs campaign scenarios/campaigns/plane_200.yaml (the relief at 10 % and the
-                     fold at 120 deg under servo.depth plane, against the two above pose for pose)"""
+                     fold at 120 deg under servo.depth plane, against the two above pose for pose)
+  docs/gantry_200/   pmvs campaign scenarios/campaigns/gantry_200.yaml (relief_200 on the gantry)"""
 import os
 
 import results_shapes as rs
@@ -13,7 +14,8 @@ from results_stats import paired
 
 CAMPAIGNS = {"relief_200": ("docs/relief_200", ["relief"]),
              "scenes_200": ("docs/scenes_200", ["scenes", "worlds"]),
-             "plane_200": ("docs/plane_200", [])}
+             "plane_200": ("docs/plane_200", []),
+             "gantry_200": ("docs/gantry_200", [])}
 
 
 def load(root, read_csv, read_json):
@@ -94,6 +96,29 @@ def table_plane(data, zstar, markdown):
     return markdown(cols, rows)
 
 
+def table_gantry(data, markdown):
+    """Per law: successes from 200 poses on the gantry with the Wilson 95 % interval, on the free
+    camera (relief_200), the poses whose verdict is the free camera's, and the gantry's failure
+    causes (counterfactual: re-run on the free camera)."""
+    c = data["gantry_200"]
+    free = {(r["law"], r["pose"]): r["success"] for r in data["relief_200_rows"]}
+    free_n = {e["law"]: e for e in data["relief_200"]["by_law"]}
+    rows = []
+    for e in c["by_law"]:
+        lo, hi = e["wilson95"]
+        mine = [r for r in data["gantry_200_rows"] if r["law"] == e["law"]]
+        same = sum(free.get((r["law"], r["pose"])) == r["success"] for r in mine)
+        causes = ", ".join("%s %d" % kv for kv in sorted(e["failure_causes"].items())) or "-"
+        f = free_n[e["law"]]
+        rows.append([e["law"], "%d/%d [%.2f, %.2f]" % (e["successes"], e["runs"], lo, hi),
+                     "%d/%d" % (f["successes"], f["runs"]), "%d of %d" % (same, len(mine)),
+                     causes])
+    heads = ["law", "gantry: successes [Wilson 95 %]", "free camera (relief_200)",
+             "verdict as the free camera's", "the gantry's failures by cause"]
+    cols = [(h, (lambda i: lambda r: r[i])(i)) for i, h in enumerate(heads)]
+    return markdown(cols, rows)
+
+
 def same_poses(data):
     """Whether every pose of the 200-pose campaigns is the same displacement in each."""
     keys = ("dT_x_m", "dT_y_m", "dT_z_m", "dR_x_deg", "dR_y_deg", "dR_z_deg")
@@ -109,4 +134,5 @@ def tables(markdown, zstar):
     t = {key: (lambda k: lambda d: table(d, k, zstar, markdown))(key)
          for key in ("relief_200", "scenes_200")}
     t["plane_200"] = lambda d: table_plane(d, zstar, markdown)
+    t["gantry_200"] = lambda d: table_gantry(d, markdown)
     return t
