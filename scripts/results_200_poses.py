@@ -37,6 +37,11 @@ def values(data, zstar):
                 v["%s_%s_%s_successes" % (key, e["variant"], e["law"])] = "%d/%d" % (
                     e["successes"], e["runs"])
     v["poses_200_same"] = "the same" if same_poses(data) else "NOT the same"
+    if "gantry_200" in data and "relief_200" in data:
+        free = {(r["law"], r["pose"]): r["success"] for r in data["relief_200_rows"]}
+        rows = data["gantry_200_rows"]
+        v["gantry_200_same_as_free"] = "%d of the %d" % (
+            sum(free.get((r["law"], r["pose"])) == r["success"] for r in rows), len(rows))
     return v
 
 
