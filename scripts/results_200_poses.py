@@ -4,6 +4,8 @@ campaigns (relief_sweep, scenes_3d, worlds_3d):
   docs/relief_200/   pmvs campaign scenarios/campaigns/relief_200.yaml (the relief at 10 %)
   docs/scenes_200/   pmvs campaign scenarios/campaigns/scenes_200.yaml (blocks, fold 120 deg,
                      cylinder, the torus world)
+  docs/mild_200/     pmvs campaign scenarios/campaigns/mild_200.yaml (the relief at 5 %, the fold
+                     at 150 deg)
   docs/plane_200/    pmvs campaign scenarios/campaigns/plane_200.yaml (the relief at 10 % and the
                      fold at 120 deg under servo.depth plane, against the two above pose for pose)
   docs/gantry_200/   pmvs campaign scenarios/campaigns/gantry_200.yaml (relief_200 on the gantry)"""
@@ -14,6 +16,7 @@ from results_stats import paired
 
 CAMPAIGNS = {"relief_200": ("docs/relief_200", ["relief"]),
              "scenes_200": ("docs/scenes_200", ["scenes", "worlds"]),
+             "mild_200": ("docs/mild_200", ["relief", "scenes"]),
              "plane_200": ("docs/plane_200", []),
              "gantry_200": ("docs/gantry_200", [])}
 
@@ -137,7 +140,7 @@ def same_poses(data):
 
 def tables(markdown, zstar):
     t = {key: (lambda k: lambda d: table(d, k, zstar, markdown))(key)
-         for key in ("relief_200", "scenes_200")}
+         for key in ("relief_200", "scenes_200", "mild_200")}
     t["plane_200"] = lambda d: table_plane(d, zstar, markdown)
     t["gantry_200"] = lambda d: table_gantry(d, markdown)
     return t
