@@ -9,7 +9,6 @@ campaigns (relief_sweep, scenes_3d, worlds_3d):
   docs/plane_200/    pmvs campaign scenarios/campaigns/plane_200.yaml (the relief at 10 % and the
                      fold at 120 deg under servo.depth plane, against the two above pose for pose)
   docs/gantry_200/   pmvs campaign scenarios/campaigns/gantry_200.yaml (relief_200 on the gantry)"""
-import os
 
 import results_shapes as rs
 from results_stats import paired
@@ -22,12 +21,8 @@ CAMPAIGNS = {"relief_200": ("docs/relief_200", ["relief"]),
 
 
 def load(root, read_csv, read_json):
-    data = {}
-    for key, (folder, _) in CAMPAIGNS.items():
-        if os.path.exists(os.path.join(root, folder, "summary.json")):
-            data[key] = read_json(folder + "/summary.json")
-            data[key + "_rows"] = read_csv(folder + "/results.csv")
-    return data
+    return rs.load_campaigns(root, read_csv, read_json,
+                             [(key, folder) for key, (folder, _) in CAMPAIGNS.items()])
 
 
 def values(data, zstar):

@@ -5,7 +5,6 @@ Each variant is described by its `set`: the luminance gain, the robot, physics.t
 camera's one-step delay on the gantry) and robot.servo_stiffness (the servos' time constant,
 docs/robot_models.md, "The servos' lag"). Its gain-30 gantry runs are compared row for row with
 scenes_gantry's, which they repeat."""
-import os
 import statistics
 
 import results_shapes as rs
@@ -17,11 +16,7 @@ TIMESTEP, STIFFNESS, TAU_MS = 0.002, 1.0, 3.4
 
 
 def load(root, read_csv, read_json):
-    data = {}
-    if os.path.exists(os.path.join(root, FOLDER, "summary.json")):
-        data["gantry_lag"] = read_json(FOLDER + "/summary.json")
-        data["gantry_lag_rows"] = read_csv(FOLDER + "/results.csv")
-    return data
+    return rs.load_campaigns(root, read_csv, read_json, (("gantry_lag", FOLDER),))
 
 
 def describe(c, variant):

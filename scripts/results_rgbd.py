@@ -3,7 +3,6 @@ desired view's depth (scripts/results renders them, through scripts/results_shap
   docs/rgbd_desired_3d/   pmvs campaign scenarios/campaigns/rgbd_desired_3d.yaml
 The clean rows are compared pose for pose with the free camera's campaigns under `desired`, by
 (scene, depth, law, pose): a variant's scene and sensor are read from its `set`."""
-import os
 
 import results_scenes_gantry_variants as more
 import results_shapes as rs
@@ -13,11 +12,7 @@ SAME = ("status", "success", "final_translation_mm", "iterations")
 
 
 def load(root, read_csv, read_json):
-    data = {}
-    if os.path.exists(os.path.join(root, FOLDER, "summary.json")):
-        data["rgbd_desired"] = read_json(FOLDER + "/summary.json")
-        data["rgbd_desired_rows"] = read_csv(FOLDER + "/results.csv")
-    return data
+    return rs.load_campaigns(root, read_csv, read_json, (("rgbd_desired", FOLDER),))
 
 
 def sensor_of(c, variant):

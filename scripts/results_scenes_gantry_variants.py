@@ -6,7 +6,6 @@ campaigns (scripts/results renders them, through scripts/results_shapes.py):
                           dom_tchebichef, dom_krawtchouk on every scene)
 Verdicts are compared pose for pose with the free camera's campaigns, by (scene, depth, law, pose):
 a variant's scene and depth are read from its `set`, never from its name."""
-import os
 
 import results_shapes as rs
 
@@ -18,10 +17,8 @@ FREE = ("relief", "scenes", "worlds")  # results_shapes' keys of the free camera
 def load(root, read_csv, read_json):
     # Each law variant's law at its defaults (pmvs laws), which the other variants are compared to.
     data = {"law_of": {v["name"]: v["law"] for v in rs.pmvs_laws(root)}}
-    for key, folder in (("scenes_gantry", SCENES_GANTRY), ("law_variants", LAW_VARIANTS)):
-        if os.path.exists(os.path.join(root, folder, "summary.json")):
-            data[key] = read_json(folder + "/summary.json")
-            data[key + "_rows"] = read_csv(folder + "/results.csv")
+    data.update(rs.load_campaigns(root, read_csv, read_json, (("scenes_gantry", SCENES_GANTRY),
+                                                               ("law_variants", LAW_VARIANTS))))
     return data
 
 

@@ -41,14 +41,21 @@ def pmvs_laws(root):
     return json.loads(out.stdout)
 
 
-def load(root, read_csv, read_json):
-    """The two campaigns, as scripts/results' data keys (absent folders are left out)."""
+def load_campaigns(root, read_csv, read_json, folders):
+    """{key: summary.json, key_rows: results.csv} of each (key, folder) whose folder exists."""
     data = {}
-    for key, folder in (("relief", RELIEF), ("scenes", SCENES), ("worlds", WORLDS),
-                        ("rgbd", RGBD), ("gantry", GANTRY)):
+    for key, folder in folders:
         if os.path.exists(os.path.join(root, folder, "summary.json")):
             data[key] = read_json(folder + "/summary.json")
             data[key + "_rows"] = read_csv(folder + "/results.csv")
+    return data
+
+
+def load(root, read_csv, read_json):
+    """The two campaigns, as scripts/results' data keys (absent folders are left out)."""
+    data = load_campaigns(root, read_csv, read_json,
+                          (("relief", RELIEF), ("scenes", SCENES), ("worlds", WORLDS),
+                           ("rgbd", RGBD), ("gantry", GANTRY)))
     data.update(more.load(root, read_csv, read_json))
     data.update(rgbd.load(root, read_csv, read_json))
     data.update(r200.load(root, read_csv, read_json))
